@@ -13,6 +13,7 @@
 #include "bhadyn/pro/forced_response.hpp"
 #include "bhadyn/report/forced_report.hpp"
 #include "commands.hpp"
+#include "forced_cli.hpp"
 
 namespace bhadyn::app {
 
@@ -43,19 +44,6 @@ model::Range parse_sweep(const std::string& text, double unit, const std::string
   const int steps = static_cast<int>(std::lround((v[1] - v[0]) / v[2]));
   return model::Range{v[0] * unit, (v[0] + steps * v[2]) * unit, steps};
 }
-
-struct ForcedCli {
-  CommonOptions common;
-  std::string rpm;
-  std::string wob;
-  std::string motor_rpm;
-  double bit_force = -1.0;    // [N]
-  double endurance = -1.0;    // [Pa] given in MPa
-  double threshold = -1.0;    // [N.m]
-  double mud_damping = -2.0;  // [N.s/m2]
-  double loss_factor = -1.0;
-  bool profiles = true;
-};
 
 void apply(const ForcedCli& cli, pro::ForcedOptions& o) {
   if (!cli.rpm.empty()) o.rpm = parse_sweep(cli.rpm, units::kRpm, "--rpm");
@@ -95,6 +83,47 @@ int run_forced(const ForcedCli& cli) {
   return kExitOk;
 }
 
+const Registrar forced_registrar{Command{
+    "forced",
+    "Forced response vs rpm: imbalance, bend, motor and bit excitation; dynamic bending "
+    "moments along the BHA",
+    60, [](CLI::App& cmd) -> std::function<int()> {
+      auto cli = std::make_shared<ForcedCli>();
+      add_common_options(cmd, cli->common);
+      add_forced_sweep_options(cmd, *cli);
+      cmd.add_flag("!--no-profiles", cli->profiles, "Leave the per-node profiles out of the JSON");
+      return [cli] { return run_forced(*cli); };
+    }}};
+
+const Registrar forced_map_registrar{Command{
+    "forced-map", "Map of the max dynamic bending moment over string rpm x WOB (or x motor rpm)",
+    61, [](CLI::App& cmd) -> std::function<int()> {
+      auto cli = std::make_shared<ForcedCli>();
+      add_common_options(cmd, cli->common);
+      add_forced_sweep_options(cmd, *cli);
+      add_forced_map_options(cmd, *cli);
+      return [cli] { return run_forced_map(*cli); };
+    }}};
+
+}  // namespace
+
+void add_forced_sweep_options(CLI::App& cmd, ForcedCli& cli) {
+  cmd.add_option("--rpm", cli.rpm, "String speed sweep FROM:TO:STEP [rpm] (default: the case)");
+  cmd.add_option("--bit-force", cli.bit_force, "Axial bit force amplitude [N]");
+  cmd.add_option("--endurance-limit", cli.endurance,
+                 "Alternating bending stress limit at connections [MPa]");
+  cmd.add_option("--threshold", cli.threshold, "Dynamic bending moment threshold [N.m]");
+  cmd.add_option("--mud-damping", cli.mud_damping,
+                 "Lateral mud damping per length [N.s/m2] (< 0: from the mud)");
+  cmd.add_option("--loss-factor", cli.loss_factor, "Structural loss factor eta [-]");
+}
+
+void add_forced_map_options(CLI::App& cmd, ForcedCli& cli) {
+  cmd.add_option("--wob", cli.wob, "WOB rows FROM:TO:STEP [kN] (default: the case)");
+  cmd.add_option("--motor-rpm", cli.motor_rpm,
+                 "Motor-speed rows FROM:TO:STEP [rpm] instead of WOB");
+}
+
 int run_forced_map(const ForcedCli& cli) {
   const model::Study study = load_case(cli.common);
   pro::ForcedMapOptions o = pro::ForcedMapOptions::from_study(study);
@@ -116,41 +145,5 @@ int run_forced_map(const ForcedCli& cli) {
   }
   return kExitOk;
 }
-
-void add_forced_options(CLI::App& cmd, ForcedCli& cli) {
-  add_common_options(cmd, cli.common);
-  cmd.add_option("--rpm", cli.rpm, "String speed sweep FROM:TO:STEP [rpm] (default: the case)");
-  cmd.add_option("--bit-force", cli.bit_force, "Axial bit force amplitude [N]");
-  cmd.add_option("--endurance-limit", cli.endurance,
-                 "Alternating bending stress limit at connections [MPa]");
-  cmd.add_option("--threshold", cli.threshold, "Dynamic bending moment threshold [N.m]");
-  cmd.add_option("--mud-damping", cli.mud_damping,
-                 "Lateral mud damping per length [N.s/m2] (< 0: from the mud)");
-  cmd.add_option("--loss-factor", cli.loss_factor, "Structural loss factor eta [-]");
-}
-
-const Registrar forced_registrar{Command{
-    "forced",
-    "Forced response vs rpm: imbalance, bend, motor and bit excitation; dynamic bending "
-    "moments along the BHA",
-    60, [](CLI::App& cmd) -> std::function<int()> {
-      auto cli = std::make_shared<ForcedCli>();
-      add_forced_options(cmd, *cli);
-      cmd.add_flag("!--no-profiles", cli->profiles, "Leave the per-node profiles out of the JSON");
-      return [cli] { return run_forced(*cli); };
-    }}};
-
-const Registrar forced_map_registrar{Command{
-    "forced-map", "Map of the max dynamic bending moment over string rpm x WOB (or x motor rpm)",
-    61, [](CLI::App& cmd) -> std::function<int()> {
-      auto cli = std::make_shared<ForcedCli>();
-      add_forced_options(cmd, *cli);
-      cmd.add_option("--wob", cli->wob, "WOB rows FROM:TO:STEP [kN] (default: the case)");
-      cmd.add_option("--motor-rpm", cli->motor_rpm,
-                     "Motor-speed rows FROM:TO:STEP [rpm] instead of WOB");
-      return [cli] { return run_forced_map(*cli); };
-    }}};
-
-}  // namespace
 
 }  // namespace bhadyn::app

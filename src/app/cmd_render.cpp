@@ -20,6 +20,7 @@ struct RenderOptions {
   std::string output;
   std::string size = "1200x700";
   float scale = 1.0f;
+  double rpm = 0.0;  // [rpm] dynamic-bending-moment: the string speed; 0 = the operating rpm
 };
 
 int run_render(const RenderOptions& o) {
@@ -34,7 +35,14 @@ int run_render(const RenderOptions& o) {
   if (!entry->unavailable.empty()) {
     throw InputError("PLOT", "'" + o.plot + "' needs " + entry->unavailable);
   }
-  const model::Study study = load_case(o.common);
+  if (o.rpm != 0.0 && o.plot != "dynamic-bending-moment") {
+    throw InputError("--rpm", "only for the dynamic-bending-moment plot");
+  }
+  if (o.rpm < 0.0) throw InputError("--rpm", "must be > 0");
+  model::Study study = load_case(o.common);
+  // The profile is drawn at the operating speed: --rpm sets it (nothing else of the forced
+  // response depends on the operating rpm once it is not zero).
+  if (o.rpm > 0.0) study.operating.rotary_speed = o.rpm * units::kRpm;
   const units::UnitSystem system = display_units(o.common, study);
   std::vector<render::PlotSpec> panels;
   try {
@@ -59,6 +67,8 @@ const Registrar registrar{
               cmd.add_option("--size", o->size, "Image size WIDTHxHEIGHT")->capture_default_str();
               cmd.add_option("--scale", o->scale, "High-DPI scale of fonts and lines")
                   ->capture_default_str();
+              cmd.add_option("--rpm", o->rpm,
+                             "dynamic-bending-moment: string speed [rpm] (default: operating)");
               cmd.add_option("--units", o->common.units, "oilfield or si (default: the case's)")
                   ->check(CLI::IsMember({"oilfield", "si"}));
               return [o] { return run_render(*o); };

@@ -38,3 +38,27 @@ bhadyn_cli_test(cli.survey.case_file 0 ARGS survey ${bhadyn_cli_data}/cli_small_
                 STDOUT "10000.00 +30.000 +120.00 +9151.08")
 bhadyn_cli_test(cli.survey.bad_csv 2 ARGS survey ${bhadyn_cli_data}/cli_bad_survey.csv
                 STDERR "cli_bad_survey.csv: line 4, column md_ft: measured depth 900 ft does not increase")
+
+# `bhadyn lateral-map --forced` is the forced map of `bhadyn forced-map` (same JSON, key by key),
+# and the plain `bhadyn lateral-map` is still the lateral vibration map (compare_forced_map.cmake).
+# Shipped motor example on a coarse grid (4 WOB x 9 rpm cells, a few seconds).
+add_test(NAME cli.lateral_map.forced_equals_forced_map
+         COMMAND ${CMAKE_COMMAND} -DBHADYN=$<TARGET_FILE:bhadyn>
+                 -DCASE=${PROJECT_SOURCE_DIR}/examples/motor-6.75in-near-vertical.json
+                 "-DARGS=--rpm|20:180:20|--wob|40:160:40|--threshold|40000"
+                 -DOUT=${CMAKE_CURRENT_BINARY_DIR}/forced_map_cli
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/app/compare_forced_map.cmake)
+set_tests_properties(cli.lateral_map.forced_equals_forced_map PROPERTIES LABELS cli TIMEOUT 300
+                     ENVIRONMENT BHADYN_TOOL_LIBRARY=${PROJECT_SOURCE_DIR}/tool_library)
+bhadyn_cli_test(cli.lateral_map.forced_text 0 ARGS lateral-map
+                ${PROJECT_SOURCE_DIR}/examples/motor-6.75in-near-vertical.json --forced
+                --rpm 60:120:60 --wob 40:80:40
+                STDOUT "forced map \\(string rpm x wob\\): ok, 2 x 2 cells.*Max dynamic bending moment \\[ft.lbf\\], rows WOB \\[klbf\\], columns string rpm")
+bhadyn_cli_test(cli.lateral_map.forced_csv 0 ARGS lateral-map
+                ${PROJECT_SOURCE_DIR}/examples/motor-6.75in-near-vertical.json --forced
+                --rpm 60:120:60 --wob 40:80:40 --csv ${CMAKE_CURRENT_BINARY_DIR}/forced_map_cli_csv)
+bhadyn_cli_test(cli.lateral_map.forced_option_alone 2 ARGS lateral-map
+                ${PROJECT_SOURCE_DIR}/examples/motor-6.75in-near-vertical.json --threshold 3
+                STDERR "--threshold requires --forced")
+set_tests_properties(cli.lateral_map.forced_text cli.lateral_map.forced_csv PROPERTIES
+                     ENVIRONMENT BHADYN_TOOL_LIBRARY=${PROJECT_SOURCE_DIR}/tool_library)
