@@ -49,6 +49,10 @@ Bounds data_bounds(const PlotSpec& spec, PlotAxisId axis) {
   }
   for (const Annotation& a : spec.annotations)
     b.add(is_x ? a.x : a.y);
+  if (spec.heat_map) {
+    for (double v : is_x ? spec.heat_map->x_edges : spec.heat_map->y_edges)
+      b.add(v);
+  }
   return b;
 }
 
@@ -258,6 +262,7 @@ PlotLayout draw_plot(ImDrawList* draw, ImVec2 min, ImVec2 max, const PlotSpec& s
     }
     if (legend_outside) right += outside_w;
   }
+  if (spec.heat_map) right += color_bar_width(*spec.heat_map, font, fs, s);
   const float strip_h = spec.schematic ? std::max(36.0f * s, 0.16f * (max.y - min.y)) : 0.0f;
   const float bottom = strip_h + tick_len + fs + pad + fs + 2.0f * pad;
 
@@ -366,7 +371,8 @@ PlotLayout draw_plot(ImDrawList* draw, ImVec2 min, ImVec2 max, const PlotSpec& s
     }
     draw->Flags = flags;
   }
-  if (spec.grid) {
+  if (spec.heat_map) draw_heat_map(draw, L, *spec.heat_map, s);
+  if (spec.grid && !spec.heat_map) {
     for (double v : L.x_ticks.values) {
       const float px = L.to_pixels(v, 0).x;
       draw->AddLine(ImVec2(px, a0.y), ImVec2(px, a1.y), pack(kGridColor), 1.0f);
@@ -747,6 +753,11 @@ PlotLayout draw_plot(ImDrawList* draw, ImVec2 min, ImVec2 max, const PlotSpec& s
   if (spec.schematic) {
     draw_bha_schematic(draw, ImVec2(a0.x, a1.y + 2.0f * s), ImVec2(a1.x, a1.y + strip_h - 2.0f * s),
                        L.x_min, L.x_max, spec.schematic_x_unit, *spec.schematic);
+  }
+
+  if (spec.heat_map) {
+    const float x = legend_outside && has_legend ? L.legend_max.x : a1.x;
+    draw_color_bar(draw, ImVec2(x, a0.y), ImVec2(max.x, a1.y), *spec.heat_map, font, fs, s);
   }
 
   // Legend.

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "bhadyn/render/analysis_plots.hpp"
+#include "bhadyn/render/forced_plots.hpp"
 #include "bhadyn/render/headless.hpp"
 #include "bhadyn/render/pro_plots.hpp"
 #include "bhadyn/render/result_plots.hpp"
@@ -23,6 +24,12 @@ basic::CriticalSpeedResult run_critical_speeds(const model::Study& s) {
   basic::CriticalSpeedResult r =
       basic::critical_speeds(s, basic::CriticalSpeedOptions::from_study(s));
   require_ok(r.report, "critical speeds");
+  return r;
+}
+
+pro::ForcedResult run_forced(const model::Study& s, pro::ForcedOptions o) {
+  pro::ForcedResult r = pro::analyse_forced(s, o);
+  require_ok(r.report, "forced response");
   return r;
 }
 
@@ -74,6 +81,33 @@ const std::vector<PlotEntry>& plot_catalog() {
          const pro::ModalResult r = pro::analyse_modal(s, pro::ModalOptions::from_study(s));
          require_ok(r.report, "modal about the static state");
          return statics_modal_plots(s, r, u);
+       },
+       true},
+      {"resonance-curve",
+       "Forced response: max dynamic bending moment vs string rpm, critical speeds, threshold",
+       [](const Study& s, UnitSystem u) {
+         pro::ForcedOptions o = pro::ForcedOptions::from_study(s);
+         o.keep_profiles = false;
+         return std::vector{resonance_curve_plot(s, run_forced(s, o), u)};
+       },
+       true},
+      {"dynamic-bending-moment",
+       "Forced response: dynamic bending moment and stress along the BHA at the operating rpm",
+       [](const Study& s, UnitSystem u) {
+         // One sweep point at the operating speed (`bhadyn render --rpm` sets it).
+         if (!(s.operating.rotary_speed > 0.0)) {
+           throw AnalysisFailed("dynamic bending moment: the case has no operating rpm");
+         }
+         pro::ForcedOptions o = pro::ForcedOptions::from_study(s);
+         o.rpm = model::Range{s.operating.rotary_speed, s.operating.rotary_speed, 0};
+         return dynamic_moment_plots(s, run_forced(s, o), 0, u);
+       },
+       true},
+      {"forced-map", "Forced response map: string rpm x WOB coloured by max dynamic bending moment",
+       [](const Study& s, UnitSystem u) {
+         const pro::ForcedMap m = pro::analyse_forced_map(s, pro::ForcedMapOptions::from_study(s));
+         require_ok(m.report, "forced map");
+         return std::vector{forced_map_plot(s, m, u)};
        },
        true},
       {"natfreq", "NATFREQ: axial and torsional string frequencies and their critical speeds",

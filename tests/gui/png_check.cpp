@@ -1,8 +1,9 @@
-// png_check FILE WIDTH HEIGHT [series:I:MIN | band:MIN ...]: checks a screenshot written by
-// `bhadyn gui` or `bhadyn render` by content: the size, not blank (many colours), the palette's
+// png_check FILE WIDTH HEIGHT [series:I:MIN | band:MIN | heat:MIN ...]: checks a screenshot written
+// by `bhadyn gui` or `bhadyn render` by content: the size, not blank (many colours), the palette's
 // first series colour present (the plots), and dark text pixels in the top band. Checks given
 // replace the series-colour one: at least MIN pixels of series colour I, or of the translucent
-// band colour over white. Exit 0 when all hold, 1 with the reason otherwise.
+// band colour over white, or of the heat-map colour scale (near one of its 9 viridis stops).
+// Exit 0 when all hold, 1 with the reason otherwise.
 #include <stb_image.h>
 
 #include <cstdio>
@@ -12,7 +13,8 @@
 
 int main(int argc, char** argv) {
   if (argc < 4) {
-    std::fprintf(stderr, "usage: png_check FILE WIDTH HEIGHT [series:I:MIN | band:MIN ...]\n");
+    std::fprintf(stderr,
+                 "usage: png_check FILE WIDTH HEIGHT [series:I:MIN | band:MIN | heat:MIN ...]\n");
     return 2;
   }
   int w = 0;
@@ -48,6 +50,13 @@ int main(int argc, char** argv) {
       c = bhadyn::render::series_color(index);
     } else if (std::sscanf(argv[i], "band:%ld", &min) == 1) {
       c = ts::over_white(bhadyn::render::kBandColor);
+    } else if (std::sscanf(argv[i], "heat:%ld", &min) == 1) {
+      long found = 0;
+      for (int k = 0; k <= 8; ++k)
+        found += ts::count_color(img, bhadyn::render::color_scale(k / 8.0), 12, ts::whole(img));
+      std::printf("  %s: %ld pixels of the colour scale\n", argv[i], found);
+      if (found < min) return std::fprintf(stderr, "%s: only %ld pixels\n", argv[i], found), 1;
+      continue;
     } else {
       return std::fprintf(stderr, "bad check '%s'\n", argv[i]), 2;
     }

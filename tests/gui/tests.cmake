@@ -97,6 +97,24 @@ foreach(plot mode-shapes critical-speeds lateral-map natfreq buckling snaking we
   set_tests_properties(gui.render.example.${plot} PROPERTIES LABELS gui ENVIRONMENT ${example_env}
                        TIMEOUT 600)
 endforeach()
+# The forced-response plots on the motor example (the rotary example has no excitation): the
+# resonance curve (blue) with the operating line (green), the profile along the BHA at a chosen
+# rpm, the rpm x WOB map (cells of the colour scale; about a minute: 21 WOB x 161 rpm).
+set(motor_case ${PROJECT_SOURCE_DIR}/examples/motor-6.75in-near-vertical.json)
+set(checks_resonance-curve "series:0:300 series:2:50")
+set(checks_dynamic-bending-moment "series:0:300")
+set(args_dynamic-bending-moment "--rpm 150")
+set(checks_forced-map "heat:20000")
+foreach(plot resonance-curve dynamic-bending-moment forced-map)
+  add_test(NAME gui.render.example.${plot} COMMAND bash -c
+           "${bhadyn_exe} render ${plot} ${motor_case} -o ${gui_out}/example_${plot}.png --size 1100x480 ${args_${plot}} && ${png_check_exe} ${gui_out}/example_${plot}.png 1100 480 ${checks_${plot}}")
+  set_tests_properties(gui.render.example.${plot} PROPERTIES LABELS gui ENVIRONMENT ${example_env}
+                       TIMEOUT 600)
+endforeach()
+add_test(NAME gui.render.rpm_other_plot COMMAND bash -c
+         "${bhadyn_exe} render bha ${motor_case} -o ${gui_out}/x.png --rpm 100 2>&1; test $? -eq 2")
+set_tests_properties(gui.render.rpm_other_plot PROPERTIES LABELS gui ENVIRONMENT ${example_env}
+                     PASS_REGULAR_EXPRESSION "--rpm: only for the dynamic-bending-moment plot")
 # The gallery: every plot on the example in one window.
 file(WRITE ${gui_out}/gallery.txt "open ${example_case}\ntab \"Gallery\"\nclick \"Build gallery\"\nwait\nexpect \"Gallery: \"\nexpect \"render bending-moment\"\nexpect-not \"failed\"\nscreenshot ${gui_out}/gallery.png\n")
 add_test(NAME gui.headless.gallery COMMAND bash -c

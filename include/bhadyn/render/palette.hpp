@@ -18,6 +18,13 @@ struct Rgba {
 Rgba series_color(int i);
 inline constexpr int kSeriesColorCount = 7;
 
+// Sequential colour scale for values (heat maps), t in [0, 1] clamped: the viridis map (van der
+// Walt & Smith, matplotlib 2015), dark blue-purple (low) through green to yellow (high); it is
+// perceptually uniform, readable by colour-blind readers and monotonic in lightness, so it still
+// reads in greyscale. Non-finite t gives kMissingColor.
+Rgba color_scale(double t);
+inline constexpr Rgba kMissingColor{200, 200, 200, 255};  // heat-map cells without a value
+
 // Neutral colours of the plot frame.
 inline constexpr Rgba kPlotBackground{255, 255, 255, 255};
 inline constexpr Rgba kAxisColor{30, 30, 30, 255};

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "bhadyn/render/heat_map.hpp"
 #include "bhadyn/render/palette.hpp"
 #include "bhadyn/render/schematic.hpp"
 #include "bhadyn/render/ticks.hpp"
@@ -115,6 +116,9 @@ struct PlotSpec {
   // `schematic_x_unit` metres.
   std::optional<BhaSchematic> schematic;
   double schematic_x_unit = 1.0;
+  // Cells coloured by value behind the series (no grid), with a colour bar right of the data
+  // area (heat_map.hpp); its cell edges count towards the automatic axis ranges.
+  std::optional<HeatMap> heat_map;
 };
 
 // Label placement (reference-line labels, band labels, annotations): each label takes the first
