@@ -22,6 +22,12 @@ std::string Progress::stage() const {
   return stage_;
 }
 
+void PickedPlots::select(int i) {
+  if (choices.empty() || !build) return;
+  selected = std::clamp(i, 0, static_cast<int>(choices.size()) - 1);
+  panels = build(selected);
+}
+
 const std::vector<AnalysisSlot>& analysis_slots() {
   static const std::vector<AnalysisSlot> slots = {
       {"critical-speeds", "Critical speeds", "the basic analysis module (basic::critical_speeds)"},
@@ -30,6 +36,8 @@ const std::vector<AnalysisSlot>& analysis_slots() {
       {"buckling", "Buckling", "the analytic buckling screen and the FE buckling model"},
       {"snaking", "Snaking", "the analytic module (Heisig-Neubert snaking threshold)"},
       {"statics", "Statics", "the 3D statics model (src/pro)"},
+      {"forced", "Forced response", "the forced-response model (src/pro, pro::analyse_forced)"},
+      {"forced-map", "Forced map", "the forced-response map (pro::analyse_forced_map)"},
   };
   return slots;
 }

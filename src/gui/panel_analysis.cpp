@@ -1,11 +1,13 @@
 #include "bhadyn/gui/panel_analysis.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 #include "bhadyn/gui/plot_view.hpp"
 #include "bhadyn/gui/result_table.hpp"
 #include "bhadyn/gui/widgets.hpp"
+#include "bhadyn/render/ticks.hpp"
 
 namespace bhadyn::gui {
 
@@ -27,6 +29,33 @@ void plot_grid(const std::vector<render::PlotSpec>& plots) {
     const auto end = plots.begin() + static_cast<long>(std::min(i + 2, plots.size()));
     plot_row("plots", std::vector<render::PlotSpec>(plots.begin() + static_cast<long>(i), end), h);
     ImGui::PopID();
+  }
+}
+
+// The picker of PickedPlots: a slider over the choices and a field scripts can `set`.
+void picker(PickedPlots& pk) {
+  const int n = static_cast<int>(pk.choices.size());
+  if (n == 0) return;
+  const units::UnitDef unit = units::find_unit(pk.unit).value_or(
+      units::UnitDef{pk.unit, units::Dimension::kDimensionless, 1.0});
+  const std::string shown =
+      render::format_value(pk.choices[pk.selected] / unit.factor) + " " + std::string(unit.name);
+  text("%s %s", pk.label.c_str(), shown.c_str());
+  ImGui::SameLine();
+  int k = pk.selected;
+  ImGui::SetNextItemWidth(
+      std::max(8.0f * ImGui::GetFontSize(), 0.45f * ImGui::GetContentRegionAvail().x));
+  // The slider shows the value, not the index (a format without %d is drawn as it is).
+  if (ImGui::SliderInt("##picked-slider", &k, 0, n - 1, shown.c_str())) pk.select(k);
+  ImGui::SameLine();
+  double value = pk.choices[pk.selected];
+  ImGui::SetNextItemWidth(6.0f * ImGui::GetFontSize());
+  if (input_quantity(("##" + pk.field).c_str(), pk.field, &value, unit)) {
+    int best = 0;
+    for (int i = 1; i < n; ++i) {
+      if (std::abs(pk.choices[i] - value) < std::abs(pk.choices[best] - value)) best = i;
+    }
+    pk.select(best);
   }
 }
 
@@ -57,7 +86,7 @@ void draw_analysis_panel(App& app) {
     text_disabled("No result yet: run an analysis above.");
     return;
   }
-  const AnalysisOutput& r = *app.result;
+  AnalysisOutput& r = *app.result;
   const ImVec4 color =
       r.report.ok() ? ImVec4(0.0f, 0.45f, 0.25f, 1.0f) : ImVec4(0.75f, 0.1f, 0.05f, 1.0f);
   text_colored(color, "%s: %s", r.title.c_str(), status_name(r.report.status));
@@ -83,7 +112,15 @@ void draw_analysis_panel(App& app) {
   }
   if (!r.plots.empty()) {
     ImGui::BeginChild("result-plots", ImVec2(0.0f, 0.0f), false);
-    plot_grid(r.plots);
+    if (r.picked) {
+      // The picked panels under the others (plot_grid: the first full width, then in pairs).
+      picker(*r.picked);
+      std::vector<render::PlotSpec> plots = r.plots;
+      plots.insert(plots.end(), r.picked->panels.begin(), r.picked->panels.end());
+      plot_grid(plots);
+    } else {
+      plot_grid(r.plots);
+    }
     ImGui::EndChild();
   }
 }

@@ -8,6 +8,7 @@
 #include "bhadyn/basic/buckling.hpp"
 #include "bhadyn/basic/critical_speeds.hpp"
 #include "bhadyn/basic/lateral_map.hpp"
+#include "bhadyn/gui/forced_analyses.hpp"
 #include "bhadyn/pro/modal.hpp"
 #include "bhadyn/render/analysis_plots.hpp"
 #include "bhadyn/render/pro_plots.hpp"
@@ -204,7 +205,7 @@ AnalysisOutput run_statics(const model::Study& study, UnitSystem u, Progress& p)
 }  // namespace
 
 std::vector<AnalysisEntry> standard_analyses() {
-  return {
+  std::vector<AnalysisEntry> entries = {
       {"critical-speeds", "Critical speeds",
        "Straight-hole modes and critical rotary speeds (bhadyn critical-speeds)",
        run_critical_speeds},
@@ -218,6 +219,9 @@ std::vector<AnalysisEntry> standard_analyses() {
       {"statics", "Statics", "3D statics and modes about the static state (bhadyn statics, modal)",
        run_statics},
   };
+  for (AnalysisEntry& e : forced_analyses())
+    entries.push_back(std::move(e));
+  return entries;
 }
 
 }  // namespace bhadyn::gui

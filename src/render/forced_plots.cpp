@@ -158,6 +158,7 @@ std::vector<PlotSpec> dynamic_moment_plots(const model::Study& study, const pro:
     s->x.min = 0.0;
     s->x.max = std::max(length, 1e-3) / u.factor;
     s->y.min = 0.0;
+    s->legend = LegendPosition::kNone;  // one curve, named by the title
     if (!(p.max_bending_moment > 0.0)) s->y.max = 1.0;
     if (r.excitations.empty()) s->title += ": no excitation in the case";
     if (!valid) s->title = "Dynamic bending moment: no sweep point";

@@ -78,6 +78,25 @@ add_test(NAME gui.window.xvfb_critical_speeds COMMAND bash -c
 set_tests_properties(gui.headless.critical_speeds gui.window.xvfb_critical_speeds PROPERTIES
                      LABELS gui ENVIRONMENT ${example_env} TIMEOUT 600)
 
+# "Forced response" on the motor example, headless: the resonance-curve table on screen must equal
+# `bhadyn forced CASE --json` row by row and at the peak (forced_table_check); the screenshot must
+# hold the resonance curve and the profile (series blue) and the operating line (green).
+add_executable(forced_table_check ${CMAKE_CURRENT_LIST_DIR}/forced_table_check.cpp)
+target_link_libraries(forced_table_check PRIVATE nlohmann_json::nlohmann_json)
+bhadyn_warnings(forced_table_check)
+set(forced_case ${PROJECT_SOURCE_DIR}/examples/motor-6.75in-near-vertical.json)
+file(READ ${CMAKE_CURRENT_LIST_DIR}/scripts/forced_response.txt text)
+string(REPLACE "@CASE@" "${forced_case}" text "${text}")
+string(REPLACE "@OUT@" "${gui_out}/forced_response_headless.png" text "${text}")
+string(REPLACE "@TABLE@" "${gui_out}/forced_response_headless.tsv" text "${text}")
+file(WRITE ${gui_out}/forced_response_headless.txt "${text}")
+set(forced_json ${gui_out}/forced_cli.json)
+set(forced_table_check_exe $<TARGET_FILE:forced_table_check>)
+add_test(NAME gui.headless.forced_response COMMAND bash -c
+         "rm -f ${gui_out}/forced_response_headless.png ${gui_out}/forced_response_headless.tsv && ${bhadyn_exe} forced ${forced_case} --no-profiles --json ${forced_json} > /dev/null && ${bhadyn_exe} gui --headless --size 1280x800 --script ${gui_out}/forced_response_headless.txt && ${forced_table_check_exe} ${gui_out}/forced_response_headless.tsv ${forced_json} && ${png_check_exe} ${gui_out}/forced_response_headless.png 1280 800 series:0:600 series:2:50")
+set_tests_properties(gui.headless.forced_response PROPERTIES LABELS gui
+                     ENVIRONMENT ${example_env} TIMEOUT 600)
+
 # Every plot of the catalogue exported from the main example, checked by content: the colours
 # its series must show (lateral blue; NATFREQ axial vermillion and torsional green; bands).
 set(checks_mode-shapes "series:0:300 series:1:300")

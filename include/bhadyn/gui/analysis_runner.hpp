@@ -21,6 +21,21 @@
 
 namespace bhadyn::gui {
 
+// Panels redrawn at a value the user picks from a list (the forced response's profile along the
+// BHA at one of the swept rpm): a slider over `choices` and a field `field` that scripts can
+// `set` (the typed value snaps to the nearest choice). `build(i)` makes the panels for choice i;
+// `panels` holds those of `selected`.
+struct PickedPlots {
+  std::string label;            // "Profile at"
+  std::string field;            // script field, "forced.rpm"
+  std::string unit;             // unit of the choices on screen, "rpm"
+  std::vector<double> choices;  // SI values (rad/s for rpm)
+  int selected = 0;
+  std::function<std::vector<render::PlotSpec>(int)> build;
+  std::vector<render::PlotSpec> panels;
+  void select(int i);  // clamps, rebuilds the panels
+};
+
 struct AnalysisOutput {
   std::string id;
   std::string title;                  // "Critical speeds"
@@ -29,7 +44,8 @@ struct AnalysisOutput {
   std::vector<report::Table> tables;  // result tables (the CLI's), shown in display units
   std::vector<render::PlotSpec> plots;
   std::vector<std::string> plot_captions;  // optional, one per plot (the gallery's plot names)
-  std::string full_report;  // the text the CLI command prints, in the run's display units
+  std::string full_report;            // the text the CLI command prints, in the run's display units
+  std::optional<PickedPlots> picked;  // shown under the plots
 };
 
 // Shared between the GUI thread and the worker.
@@ -58,7 +74,8 @@ struct AnalysisEntry {
 };
 
 // The standard analysis slots the GUI always shows, in order: critical-speeds, lateral-map,
-// natfreq, buckling, snaking, statics. A slot without a registered entry is shown disabled.
+// natfreq, buckling, snaking, statics, forced, forced-map. A slot without a registered entry is
+// shown disabled.
 struct AnalysisSlot {
   std::string id;
   std::string label;
