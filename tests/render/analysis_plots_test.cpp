@@ -208,8 +208,9 @@ TEST(PlotCatalog, AnalysisPlotsBuildOnTheMainExample) {
     ASSERT_FALSE(panels.empty());
     for (const PlotSpec& p : panels) {
       EXPECT_FALSE(p.title.empty());
-      // An empty panel says why (the example's lowest 20 modes are all lateral).
-      if (p.series.empty()) {
+      // An empty panel says why (the example's lowest 20 modes are all lateral); a heat map
+      // (forced-map) shows its data as cells, not series.
+      if (p.series.empty() && !p.heat_map) {
         EXPECT_NE(p.title.find(": none"), std::string::npos) << p.title;
       }
       EXPECT_FALSE(p.x.unit.empty() && p.x.label != "Mode number") << p.title;
