@@ -187,7 +187,7 @@ PlotSpec forced_map_plot(const model::Study& study, const pro::ForcedMap& m,
     ys.push_back(row.value / row_unit);
   h.x_edges = cell_edges(xs);
   h.y_edges = cell_edges(ys);
-  Series crit{.label = "1x lateral critical speed",
+  Series crit{.label = "1x lateral critical",
               .style = SeriesStyle::kMarkers,
               .color = series_color(1),
               .marker = MarkerShape::kCross,
@@ -206,10 +206,9 @@ PlotSpec forced_map_plot(const model::Study& study, const pro::ForcedMap& m,
   }
   if (m.moment_threshold > 0.0) {
     h.threshold = m.moment_threshold / mu.factor;
-    spec.series.push_back(
-        {.label = "safe region edge (moment <= " + with_unit(m.moment_threshold, mu) + ")",
-         .color = Rgba{255, 255, 255, 255},
-         .line_width = 2.0f});
+    spec.series.push_back({.label = "safe edge (<= " + with_unit(m.moment_threshold, mu) + ")",
+                           .color = kAxisColor,
+                           .line_width = 2.0f});
   }
   if (!crit.x.empty()) spec.series.push_back(crit);
   if (!h.x_edges.empty() && !h.y_edges.empty()) {

@@ -105,12 +105,13 @@ void draw_heat_map(ImDrawList* draw, const PlotLayout& L, const HeatMap& h, floa
     }
   }
   draw->Flags = flags;
-  // The outline: a white line with a dark edge, visible on both ends of the scale.
+  // The outline: a dark line (as its legend entry) with a white halo, visible on both ends of the
+  // scale.
   const auto segments = threshold_outline(h, L);
   for (const auto& [a, b] : segments)
-    draw->AddLine(a, b, pack(kAxisColor), 4.0f * scale);
+    draw->AddLine(a, b, pack(kPlotBackground), 5.0f * scale);
   for (const auto& [a, b] : segments)
-    draw->AddLine(a, b, pack(kPlotBackground), 2.0f * scale);
+    draw->AddLine(a, b, pack(kAxisColor), 2.0f * scale);
 }
 
 namespace {
@@ -174,9 +175,9 @@ void draw_color_bar(ImDrawList* draw, ImVec2 min, ImVec2 max, const HeatMap& h, 
   if (h.threshold && *h.threshold >= lo && *h.threshold <= hi) {
     const float y =
         std::round(y1 - static_cast<float>((*h.threshold - lo) / (hi - lo)) * (y1 - y0));
-    draw->AddLine(ImVec2(x0 - 3.0f * s, y), ImVec2(x1 + 1.0f * s, y), pack(kAxisColor), 4.0f * s);
     draw->AddLine(ImVec2(x0 - 3.0f * s, y), ImVec2(x1 + 1.0f * s, y), pack(kPlotBackground),
-                  2.0f * s);
+                  5.0f * s);
+    draw->AddLine(ImVec2(x0 - 3.0f * s, y), ImVec2(x1 + 1.0f * s, y), pack(kAxisColor), 2.0f * s);
   }
   if (!h.unit.empty()) {
     const std::string u = "[" + h.unit + "]";
