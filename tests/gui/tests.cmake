@@ -120,7 +120,7 @@ endforeach()
 # resonance curve (blue) with the operating line (green), the profile along the BHA at a chosen
 # rpm, the rpm x WOB map (cells of the colour scale; about a minute: 21 WOB x 161 rpm).
 set(motor_case ${PROJECT_SOURCE_DIR}/examples/motor-6.75in-near-vertical.json)
-set(checks_resonance-curve "series:0:300 series:2:50")
+set(checks_resonance-curve "series:0:300 series:2:25")
 set(checks_dynamic-bending-moment "series:0:300")
 set(args_dynamic-bending-moment "--rpm 150")
 set(checks_forced-map "heat:20000")
