@@ -123,9 +123,15 @@ EquilibriumSolution solve_stepped(const StaticModel& model, Eigen::VectorXd star
       };
       const std::vector<bool> set0 = contact_set(ev);
       const double r0 = r.norm();
-      double alpha = 1.0;
+      // Step limit (a trust region on the nodal motion): the second-order beam and the penalty
+      // are linearised about the current state, so a step that moves a node laterally by more
+      // than the hole radius, or turns it by more than kMaxRotationStep, is outside the range
+      // where the linear model means anything (a BHA off the wall has a near-zero lateral
+      // stiffness, and the unlimited first step from the hole axis throws it tens of metres).
+      // The whole step is scaled, so it stays a descent direction.
+      double alpha = std::min(1.0, model.step_limit_factor(du_full));
       ModelEvaluation ev_trial;
-      Eigen::VectorXd r_trial = reduced_residual(u + du_full, lambda, &ev_trial, false);
+      Eigen::VectorXd r_trial = reduced_residual(u + alpha * du_full, lambda, &ev_trial, false);
       const bool same_set = contact_set(ev_trial) == set0;
       if (o.line_search) {
         for (int ls = 0; ls < 10; ++ls) {

@@ -182,6 +182,19 @@ StaticModel StaticModel::with_penalty_cap(double cap) const {
   return m;
 }
 
+double StaticModel::step_limit_factor(const Eigen::VectorXd& du) const {
+  constexpr double kMaxRotationStep = 0.1;  // [rad] the beams are second order in rotations
+  double factor = 1.0;
+  for (int i = 0; i < mesh_.node_count(); ++i) {
+    const double radius = 0.5 * mesh_.nodes[i].hole_diameter;
+    const double lateral = du.segment<2>(6 * i).norm();
+    if (radius > 0.0 && lateral > radius) factor = std::min(factor, radius / lateral);
+    const double rotation = du.segment<2>(6 * i + 3).norm();
+    if (rotation > kMaxRotationStep) factor = std::min(factor, kMaxRotationStep / rotation);
+  }
+  return factor;
+}
+
 double StaticModel::max_contact_stiffness() const {
   double k = 0.0;
   for (const ContactPoint& cp : contacts_) {

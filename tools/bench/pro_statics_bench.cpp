@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 
 #include "bhadyn/pro/statics.hpp"
 
@@ -61,6 +62,12 @@ void run(const char* label, const model::Study& s, double model_length, double h
   std::printf("%-28s %6d DOF  %-13s %4d Newton it.  %8.3f s  (%zu contacts)\n", label,
               r.model.dof_count(), status_name(r.report.status), r.newton_iterations, t,
               r.contacts.size());
+  if (!r.report.ok()) std::printf("    %s\n", r.report.message.c_str());
+  if (std::getenv("BHADYN_BENCH_HISTORY")) {
+    for (const bhadyn::IterationRecord& h : r.report.history)
+      std::printf("    it %4d  lambda %-10.4g residual %-12.4g step %.4g\n", h.iteration,
+                  h.load_factor, h.residual_norm, h.correction_norm);
+  }
 }
 
 }  // namespace

@@ -59,6 +59,10 @@ class StaticModel {
   // -sum T^T G_e T. Buckling: (K_t + W G_wob) phi = 0.
   fem::SparseMatrix wob_geometric_stiffness() const;
 
+  // Largest fraction (<= 1) of the step du that moves no node laterally by more than its hole
+  // radius and turns no node by more than 0.1 rad (the Newton step limit, newton.cpp).
+  double step_limit_factor(const Eigen::VectorXd& du) const;
+
   // A copy whose contact stiffnesses are at most `cap` [N/m] (penalty continuation).
   StaticModel with_penalty_cap(double cap) const;
   double max_contact_stiffness() const;
