@@ -22,7 +22,9 @@ class StepSolver {
 
   bool factorize(const fem::SparseMatrix& k, std::string& why) {
     if (unsymmetric_) {
-      lu_.analyzePattern(k);
+      // The pattern is fixed (fem::PatternAssembler): one symbolic analysis per solve.
+      if (!lu_analysed_) lu_.analyzePattern(k);
+      lu_analysed_ = true;
       lu_.factorize(k);
       if (lu_.info() != Eigen::Success) {
         why = "sparse LU failed: " + lu_.lastErrorMessage();
@@ -48,6 +50,7 @@ class StepSolver {
   bool unsymmetric_ = false;
   fem::SparseFactor chol_;
   Eigen::SparseLU<fem::SparseMatrix, Eigen::COLAMDOrdering<int>> lu_;
+  bool lu_analysed_ = false;
   int negative_ = 0;
 };
 
@@ -83,9 +86,10 @@ EquilibriumSolution solve_stepped(const StaticModel& model, Eigen::VectorXd star
   }
   StepSolver solver(model.has_friction());
 
+  fem::PatternAssembler tangent = model.tangent_assembler();
   auto reduced_residual = [&](const Eigen::VectorXd& u, double lambda, ModelEvaluation* ev,
-                              bool tangent) {
-    *ev = model.evaluate(u, lambda, tangent);
+                              bool with_tangent) {
+    *ev = with_tangent ? model.evaluate(u, lambda, tangent) : model.evaluate(u, lambda, false);
     return bc.restrict(ev->residual);
   };
 
@@ -97,7 +101,7 @@ EquilibriumSolution solve_stepped(const StaticModel& model, Eigen::VectorXd star
     for (int it = 1; it <= o.max_iterations; ++it) {
       inc.iterations = it;
       std::string why;
-      if (!solver.factorize(bc.reduce(ev.tangent), why)) {
+      if (!solver.factorize(tangent.matrix(), why)) {
         inc.singular = true;
         inc.why = why;
         inc.residual = r.norm();
@@ -154,7 +158,7 @@ EquilibriumSolution solve_stepped(const StaticModel& model, Eigen::VectorXd star
       if ((force_ok && disp_ok) || inc.residual <= 1e-3 * o.force_tolerance * f_ref) {
         // Stability of the equilibrium found: inertia of the tangent there.
         std::string why2;
-        if (solver.factorize(bc.reduce(ev.tangent), why2)) sol.negative_pivots = solver.negative();
+        if (solver.factorize(tangent.matrix(), why2)) sol.negative_pivots = solver.negative();
         inc.converged = true;
         return inc;
       }

@@ -224,23 +224,49 @@ fem::Vector12d StaticModel::element_force(int e, const Eigen::VectorXd& u, doubl
 
 ModelEvaluation StaticModel::evaluate(const Eigen::VectorXd& u, double lambda, bool with_tangent,
                                       bool with_friction) const {
+  if (!with_tangent) return evaluate_impl(u, lambda, with_friction, nullptr, nullptr);
+  fem::TripletAssembler full(dof_count());
+  ModelEvaluation out = evaluate_impl(u, lambda, with_friction, &full, nullptr);
+  out.tangent = full.build();
+  return out;
+}
+
+ModelEvaluation StaticModel::evaluate(const Eigen::VectorXd& u, double lambda,
+                                      fem::PatternAssembler& reduced_tangent,
+                                      bool with_friction) const {
+  reduced_tangent.zero();
+  return evaluate_impl(u, lambda, with_friction, nullptr, &reduced_tangent);
+}
+
+fem::PatternAssembler StaticModel::tangent_assembler() const {
+  std::vector<std::pair<int, int>> nodes;
+  nodes.reserve(mesh_.elements.size());
+  for (const fem::Element& e : mesh_.elements)
+    nodes.emplace_back(e.node_a, e.node_b);
+  return fem::PatternAssembler(nodes, constraints_);
+}
+
+ModelEvaluation StaticModel::evaluate_impl(const Eigen::VectorXd& u, double lambda,
+                                           bool with_friction, fem::TripletAssembler* full,
+                                           fem::PatternAssembler* reduced) const {
   BHADYN_ASSERT(u.size() == dof_count(), "state size " << u.size() << " != " << dof_count());
+  const bool with_tangent = full != nullptr || reduced != nullptr;
   ModelEvaluation out;
   out.residual = -lambda * external_;
   out.axial_force.resize(mesh_.elements.size());
-  fem::TripletAssembler asm_k(dof_count());
   for (int e = 0; e < mesh_.element_count(); ++e) {
     const ElementFrame& ef = geometry_.elements[e];
-    const int a = mesh_.elements[e].node_a;
-    const fem::Vector12d ue = ef.transform * u.segment<12>(6 * a) + ef.hole_shape;
+    const fem::Element& el = mesh_.elements[e];
+    const fem::Vector12d ue = element_displacement(e, u);
     const BeamResponse br =
         beam_response(beams_[e], ue, natural_shape(ef, kinks_[e], lambda), ef.hole_shape,
                       lambda * axial_estimate_[e] / beams_[e].ea, with_tangent);
     out.axial_force[e] = br.axial_force;
-    out.residual.segment<12>(6 * a) += ef.transform.transpose() * br.force;
+    out.residual.segment<12>(6 * el.node_a) += ef.transform.transpose() * br.force;
     if (with_tangent) {
       const fem::Matrix12d k = ef.transform.transpose() * br.tangent * ef.transform;
-      asm_k.add_element(a, a + 1, k);
+      if (full) full->add_element(el.node_a, el.node_b, k);
+      if (reduced) reduced->add_element(e, k);
     }
   }
   const FrictionMode fm = with_friction ? options_.friction : FrictionMode::kNone;
@@ -252,15 +278,15 @@ ModelEvaluation StaticModel::evaluate(const Eigen::VectorXd& u, double lambda, b
     out.contacts[i] = cr;
     if (!cr.in_contact()) continue;
     out.residual.segment<6>(6 * i) += cr.residual;
-    if (with_tangent) {
-      for (int r = 0; r < 6; ++r) {
-        for (int c = 0; c < 2; ++c) {
-          if (cr.tangent(r, c) != 0.0) asm_k.add(6 * i + r, 6 * i + c, cr.tangent(r, c));
-        }
+    if (!with_tangent) continue;
+    for (int r = 0; r < 6; ++r) {
+      for (int c = 0; c < 2; ++c) {
+        if (cr.tangent(r, c) == 0.0) continue;
+        if (full) full->add(6 * i + r, 6 * i + c, cr.tangent(r, c));
+        if (reduced) reduced->add_node_entry(i, r, c, cr.tangent(r, c));
       }
     }
   }
-  if (with_tangent) out.tangent = asm_k.build();
   return out;
 }
 

@@ -150,6 +150,18 @@ TEST_P(ModelTangent, WholeModelInA3DHoleMatchesFiniteDifferences) {
     worst = std::max(worst, (col - k.col(j)).cwiseAbs().maxCoeff());
   }
   EXPECT_LT(worst, 1e-6 * k.cwiseAbs().maxCoeff());
+
+  // The Newton solver's fixed-pattern reduced tangent is the same matrix as bc.reduce(full).
+  fem::PatternAssembler reduced = model.tangent_assembler();
+  const ModelEvaluation ev_reduced = model.evaluate(u, lambda, reduced);
+  EXPECT_EQ((ev_reduced.residual - ev.residual).cwiseAbs().maxCoeff(), 0.0);
+  const Eigen::MatrixXd kr(reduced.matrix());
+  const Eigen::MatrixXd kf(model.constraints().reduce(ev.tangent));
+  EXPECT_LT((kr - kf).cwiseAbs().maxCoeff(), 1e-12 * kf.cwiseAbs().maxCoeff());
+  // Assembling again into the same object starts from zero.
+  model.evaluate(u, lambda, reduced);
+  EXPECT_LT((Eigen::MatrixXd(reduced.matrix()) - kf).cwiseAbs().maxCoeff(),
+            1e-12 * kf.cwiseAbs().maxCoeff());
 }
 
 INSTANTIATE_TEST_SUITE_P(Friction, ModelTangent,

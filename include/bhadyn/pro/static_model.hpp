@@ -15,6 +15,7 @@
 #include "bhadyn/fem/assembly.hpp"
 #include "bhadyn/fem/constraints.hpp"
 #include "bhadyn/fem/mesh.hpp"
+#include "bhadyn/fem/pattern_assembler.hpp"
 #include "bhadyn/model/study.hpp"
 #include "bhadyn/pro/corotated_beam.hpp"
 #include "bhadyn/pro/statics_options.hpp"
@@ -48,6 +49,12 @@ class StaticModel {
   // r = sum_e T^T f_e + contact - lambda f_ext.
   ModelEvaluation evaluate(const Eigen::VectorXd& u, double lambda, bool with_tangent,
                            bool with_friction = true) const;
+  // The same with the tangent assembled straight into the reduced (free-DOF) matrix of
+  // `reduced_tangent` (made by tangent_assembler(); its pattern never changes, so the Newton
+  // solver's factorisation reuses its symbolic analysis). ModelEvaluation::tangent stays empty.
+  ModelEvaluation evaluate(const Eigen::VectorXd& u, double lambda,
+                           fem::PatternAssembler& reduced_tangent, bool with_friction = true) const;
+  fem::PatternAssembler tangent_assembler() const;
   // Element internal force in the NODAL frames (12: node a then node b), force ON the element.
   fem::Vector12d element_force(int element, const Eigen::VectorXd& u, double lambda) const;
   // Element-frame displacement ue = T u + d0.
@@ -73,6 +80,8 @@ class StaticModel {
   const std::vector<double>& axial_force_estimate() const { return axial_estimate_; }
 
  private:
+  ModelEvaluation evaluate_impl(const Eigen::VectorXd& u, double lambda, bool with_friction,
+                                fem::TripletAssembler* full, fem::PatternAssembler* reduced) const;
   void build_loads(const model::Study& study);
   void build_contacts(const model::Study& study);
   void build_constraints();
