@@ -44,13 +44,21 @@ WellGeometry build_well_geometry(const fem::Mesh& mesh, const model::Trajectory&
     ef.axes.col(0) = e1;
     ef.axes.col(1) = e2;
     ef.axes.col(2) = e3;
-    const Eigen::Matrix3d ra = ef.axes.transpose() * a.frame;
-    const Eigen::Matrix3d rb = ef.axes.transpose() * b.frame;
+    Eigen::Matrix3d ra = ef.axes.transpose() * a.frame;
+    Eigen::Matrix3d rb = ef.axes.transpose() * b.frame;
+    // Translations rotate with R. Rotations: the lateral ones (about h, r) too, but the spin
+    // about the node's own tangent maps onto the chord axis exactly (header: a naturally straight
+    // round pipe spun about its own axis keeps its bending; with R the spin would leak into
+    // element bending by kappa h / 2 at each end).
+    Eigen::Matrix3d sa = ra;
+    Eigen::Matrix3d sb = rb;
+    sa.col(2) = Eigen::Vector3d(0.0, 0.0, std::copysign(1.0, ra(2, 2)));
+    sb.col(2) = Eigen::Vector3d(0.0, 0.0, std::copysign(1.0, rb(2, 2)));
     ef.transform.setZero();
     ef.transform.block<3, 3>(0, 0) = ra;
-    ef.transform.block<3, 3>(3, 3) = ra;
+    ef.transform.block<3, 3>(3, 3) = sa;
     ef.transform.block<3, 3>(6, 6) = rb;
-    ef.transform.block<3, 3>(9, 9) = rb;
+    ef.transform.block<3, 3>(9, 9) = sb;
     ef.hole_shape.setZero();
     const Eigen::Vector3d ta = a.frame.col(2);
     const Eigen::Vector3d tb = b.frame.col(2);

@@ -4,8 +4,8 @@
 //  - bending moment EI kappa mid-build within 1 % (the pipe on the inner wall has curvature
 //    1 / (R - c), 8e-5 above 1 / R);
 //  - tension and side force per length mid-build (inc = 45 deg) within 2 % of the soft-string
-//    closed form, static and hoisting with friction; rotating: the torque at the top within 2 %
-//    of M_top = mu r [(T_b + R w sin th_b)(th_b - th_t) - 2 R w (cos th_t - cos th_b)].
+//    closed form, static and hoisting with friction; rotating: the wall torque within 5 % of
+//    M_top = mu r [(T_b + R w sin th_b)(th_b - th_t) - 2 R w (cos th_t - cos th_b)].
 // Mid-build is 450 m from both ends of the build, where the end effects (kick-off, the pinned
 // bit) have decayed; the side force is averaged over 30 m (60 nodes) around 45 deg.
 
@@ -111,14 +111,14 @@ TEST(BuildSection, HoistingWithFriction) {
   EXPECT_LT(testing::rel(r.hook_load, top_ref), 0.02) << r.hook_load << " vs " << top_ref;
 }
 
-TEST(BuildSection, RotatingFrictionTorqueAtTheWall) {
+TEST(BuildSection, RotatingFrictionTorqueAtTheWallAndAtTheTop) {
   // The friction torque generated at the wall, sum mu F_n r over the contacts, against the
   // soft-string torque M_top = mu r [(T_b + R w sin th_b)(th_b - th_t) - 2 R w (cos th_t -
   // cos th_b)] = 4121 N.m. Tolerance 5 %: with rotation the pipe climbs the wall by atan(mu), so
   // F_n is the soft-string normal load / sqrt(1 + mu^2) (3 % lower).
-  // KNOWN GAP (reported): the torque transmitted to the top (top_torque) is lower, about 2250 N.m,
-  // because the linear torsion of the second-order element lacks the torque / lateral-force
-  // coupling terms; it is not asserted here.
+  // The torque carried to the top must equal the wall torque (moment balance about the axis:
+  // the string around the bend carries it with a binormal shear T kappa, checked mid-build
+  // within 5 %, and no out-of-plane bending moment).
   const StaticsResult r = solve(FrictionMode::kRotating);
   ASSERT_TRUE(r.report.ok()) << r.report.message;
   const double tb = units::kPi / 2.0, tt = 0.0, rc = 0.0635;
@@ -131,6 +131,14 @@ TEST(BuildSection, RotatingFrictionTorqueAtTheWall) {
   std::cout << "rotating: wall friction torque " << wall_torque << ", top torque " << r.top_torque
             << " (soft string " << m_ref << ")\n";
   EXPECT_LT(testing::rel(wall_torque, m_ref), 0.05);
+  EXPECT_LT(testing::rel(r.top_torque, wall_torque), 1e-3);
+  const double md_mid = kKop + kR * units::kPi / 4.0;
+  for (const StaticsNode& n : r.nodes) {
+    if (std::abs(n.md - md_mid) > 0.3) continue;
+    EXPECT_LT(testing::rel(std::abs(n.shear_rs), n.torque / kR), 0.05)
+        << "binormal shear " << n.shear_rs << " vs T kappa " << n.torque / kR;
+    EXPECT_LT(std::abs(n.bending_moment_hs), 1e-3 * std::abs(n.bending_moment_rs));
+  }
 }
 
 }  // namespace
