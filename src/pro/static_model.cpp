@@ -160,8 +160,16 @@ void StaticModel::build_contacts(const model::Study& study) {
 void StaticModel::build_constraints() {
   constraints_ = fem::DofConstraints(mesh_.dof_count());
   if (options_.bit == BitSupport::kPinned) {
+    // The pin is the bit's support on the formation (reference.md 3.4): the other nodes of the
+    // bit get no wall contact, or a full-gauge contact a few inches above the pin would clamp
+    // the bit's tilt (a couple of two opposite forces instead of the bit side force).
     constraints_.pin_lateral(0);
-    contacts_[0].active = false;
+    for (int i = 0; i < mesh_.node_count(); ++i) {
+      const bool on_bit = i == 0 || mesh_.components[mesh_.nodes[i].component].component.type ==
+                                        model::ComponentType::kBit;
+      if (!on_bit) break;
+      contacts_[i].active = false;
+    }
   }
   const int top = mesh_.node_count() - 1;
   constraints_.fix(top, fem::Dof::kU3);

@@ -9,8 +9,15 @@ namespace bhadyn::pro {
 
 namespace {
 
+// Whether node i lies on the bit (its face node or any node of the bit component).
+bool on_bit(const fem::Mesh& mesh, int i) {
+  if (i == 0) return true;
+  const fem::Node& n = mesh.nodes[i];
+  return mesh.components[n.component].component.type == model::ComponentType::kBit;
+}
+
 std::string contact_kind(const fem::Mesh& mesh, int i) {
-  if (i == 0) return "bit";
+  if (on_bit(mesh, i)) return "bit";
   const fem::Node& n = mesh.nodes[i];
   double body = 0.0;
   bool tool_joint = false;
@@ -94,7 +101,8 @@ void fill_statics_outputs(StaticsResult& res) {
           out.bending_moment * 0.5 * el->section.outer_diameter / el->section.second_moment;
     }
   }
-  // Bit: reaction of the lateral pin, or the bit contact.
+  // Bit: reaction of the lateral pin (or the face node's contact) plus the wall contacts of the
+  // other nodes of the bit (its gauge), all on the formation.
   StaticsBit& bit = res.bit;
   if (model.options().bit == BitSupport::kPinned) {
     bit.side_force_hs = -ev.residual(0);
@@ -102,6 +110,10 @@ void fill_statics_outputs(StaticsResult& res) {
   } else {
     bit.side_force_hs = res.nodes[0].contact_force_hs;
     bit.side_force_rs = res.nodes[0].contact_force_rs;
+  }
+  for (int i = 1; i < n && on_bit(mesh, i); ++i) {
+    bit.side_force_hs += res.nodes[i].contact_force_hs;
+    bit.side_force_rs += res.nodes[i].contact_force_rs;
   }
   bit.side_force = std::hypot(bit.side_force_hs, bit.side_force_rs);
   bit.tilt_hs = res.nodes[0].tilt_hs;

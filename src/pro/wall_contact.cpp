@@ -32,17 +32,28 @@ ContactResponse contact_response(const ContactPoint& cp, const Eigen::Vector2d& 
   r.residual.head<2>() = fn * n;
   r.tangent.topRows<2>() = n * dfn.transpose() + fn * dn;
 
+  // Force transmitted to the wall: |F_n n| = F_n |v| / rho (n is not a unit vector: at a
+  // zero-clearance contact near the hole centre, |v| ~ delta, the penalty force F_n is mostly
+  // "regularisation", and only F_n |v| / rho acts). Reported as the normal force and used for
+  // the friction, so that a full-gauge bit or stabilizer at the centre makes no friction.
+  const double vn = v.norm();
+  const double g = fn * vn / rho;
+  Eigen::Vector2d dg = Eigen::Vector2d::Zero();
+  if (vn > 0.0) {
+    dg = cp.stiffness * dpsi * (vn / rho) * n + fn * (delta * delta / (rho * rho * rho)) * v / vn;
+  }
+  r.normal_force = g;
   const double mu = cp.friction * load_factor;
   if (friction == FrictionMode::kNone || mu <= 0.0) return r;
-  r.friction_force = mu * fn;
+  r.friction_force = mu * g;
   switch (friction) {
     case FrictionMode::kHoisting:
     case FrictionMode::kLowering: {
       // Friction on the string: +mu F_n t (downhole) when hoisting, -mu F_n t when lowering;
       // the residual carries minus the applied force.
       const double s = friction == FrictionMode::kHoisting ? 1.0 : -1.0;
-      r.residual(2) -= s * mu * fn;
-      r.tangent.row(2) -= s * mu * dfn.transpose();
+      r.residual(2) -= s * mu * g;
+      r.tangent.row(2) -= s * mu * dg.transpose();
       break;
     }
     case FrictionMode::kRotating: {
@@ -54,8 +65,8 @@ ContactResponse contact_response(const ContactPoint& cp, const Eigen::Vector2d& 
       dtau.row(1) = dn.row(0);
       r.residual.head<2>() += mu * fn * tau;
       r.tangent.topRows<2>() += mu * (tau * dfn.transpose() + fn * dtau);
-      r.residual(5) += mu * fn * cp.contact_radius;
-      r.tangent.row(5) += mu * cp.contact_radius * dfn.transpose();
+      r.residual(5) += mu * g * cp.contact_radius;
+      r.tangent.row(5) += mu * cp.contact_radius * dg.transpose();
       break;
     }
     case FrictionMode::kNone:

@@ -96,8 +96,32 @@ TEST(ContactTangent, CurvatureTermIsNormalForceOverRadius) {
   const Eigen::Vector2d v(-(cp.clearance + 1e-3), 0.0);
   const ContactResponse r = contact_response(cp, v, FrictionMode::kNone, 1.0);
   const double rho = std::sqrt(v.squaredNorm() + cp.smoothing * cp.smoothing);
-  EXPECT_NEAR(r.tangent(1, 1), r.normal_force / rho, 1e-9 * r.normal_force / rho);
+  const double fn = r.normal_force * rho / v.norm();  // F_n (normal_force is |F_n n|)
+  EXPECT_NEAR(r.tangent(1, 1), fn / rho, 1e-9 * fn / rho);
   EXPECT_NEAR(r.tangent(0, 0), cp.stiffness, 1e-5 * cp.stiffness);  // n.n = 1 - O(delta^2 / c^2)
+}
+
+TEST(ContactTangent, ZeroClearanceContactAtTheCentreTransmitsNoForceAndNoFriction) {
+  // A full-gauge bit or stabilizer (c = 0) on the hole axis: the regularised penalty F_n =
+  // k delta / 2 is not a force on the wall; what acts is |F_n n| = F_n |v| / rho -> 0, and the
+  // friction follows it (a spurious mu k delta / 2 R torque otherwise).
+  ContactPoint cp;
+  cp.clearance = 0.0;
+  cp.stiffness = 1e9;
+  cp.friction = 0.3;
+  cp.contact_radius = 0.108;
+  const ContactResponse centre =
+      contact_response(cp, Eigen::Vector2d(1e-9, 0.0), FrictionMode::kRotating, 1.0);
+  EXPECT_LT(centre.normal_force, 1e-3 * cp.stiffness * cp.smoothing);
+  EXPECT_LT(std::abs(centre.residual(5)), 1e-3 * cp.stiffness * cp.smoothing * cp.contact_radius);
+  // Far from the centre (|v| >> delta) it is the penalty force itself, to (delta / |v|)^2.
+  const Eigen::Vector2d v(0.0, 5e-3);
+  const ContactResponse off = contact_response(cp, v, FrictionMode::kRotating, 1.0);
+  const double rho = std::hypot(v.norm(), cp.smoothing);
+  const double fn = cp.stiffness * (rho - 0.5 * cp.smoothing);
+  EXPECT_NEAR(off.normal_force, fn, 1e-3 * fn);
+  EXPECT_NEAR(off.residual.head<2>().norm(), std::hypot(1.0, cp.friction) * off.normal_force,
+              1e-9 * fn);
 }
 
 class ModelTangent : public ::testing::TestWithParam<FrictionMode> {};

@@ -14,7 +14,8 @@
 // Friction (optional, Coulomb at the sliding limit): the string slides with a PRESCRIBED
 // kinematics (hoisting, lowering, rotating), so the friction force is mu F_n opposite the sliding
 // direction: axially (+/- t) or tangentially (t x n, with the torque mu F_n R about the axis).
-// The friction force is smooth because F_n is; its tangent is not symmetric.
+// The friction force is mu |F_n n| (the force the wall actually carries: at a zero-clearance
+// contact near the centre F_n alone is mostly regularisation); its tangent is not symmetric.
 
 #include <Eigen/Core>
 
@@ -42,10 +43,11 @@ struct ContactPoint {
 struct ContactResponse {
   Eigen::Matrix<double, 6, 1> residual = Eigen::Matrix<double, 6, 1>::Zero();
   Eigen::Matrix<double, 6, 2> tangent = Eigen::Matrix<double, 6, 2>::Zero();
-  double normal_force = 0.0;                         // [N] F_n >= 0
+  // [N] force transmitted to the wall, |F_n n| = F_n |v| / rho >= 0 (= F_n once |v| >> delta)
+  double normal_force = 0.0;
   double penetration = 0.0;                          // [m] p (negative: gap)
   Eigen::Vector2d normal = Eigen::Vector2d::Zero();  // n (towards the wall touched)
-  double friction_force = 0.0;                       // [N] mu F_n
+  double friction_force = 0.0;                       // [N] mu |F_n n|
   bool in_contact() const { return normal_force > 0.0; }
 };
 
