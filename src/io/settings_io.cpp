@@ -18,6 +18,9 @@ using model::AxialBitCondition;
 using model::IntegratorScheme;
 using model::NatfreqBitCondition;
 using model::SnakingMass;
+using model::StaticsBitSupport;
+using model::StaticsFriction;
+using model::StaticsTopSupport;
 using model::SurfaceCondition;
 using model::TopBoundary;
 
@@ -39,6 +42,16 @@ const Names<SurfaceCondition> kSurface = {{"fixed", SurfaceCondition::kFixed},
 const Names<NatfreqBitCondition> kNatfreqBit = {{"free", NatfreqBitCondition::kFree},
                                                 {"fixed", NatfreqBitCondition::kFixed},
                                                 {"spring", NatfreqBitCondition::kSpring}};
+const Names<StaticsFriction> kStaticsFriction = {{"none", StaticsFriction::kNone},
+                                                 {"auto", StaticsFriction::kAuto},
+                                                 {"hoisting", StaticsFriction::kHoisting},
+                                                 {"lowering", StaticsFriction::kLowering},
+                                                 {"rotating", StaticsFriction::kRotating}};
+const Names<StaticsBitSupport> kStaticsBit = {{"pinned", StaticsBitSupport::kPinned},
+                                              {"contact", StaticsBitSupport::kContact}};
+const Names<StaticsTopSupport> kStaticsTop = {{"pinned", StaticsTopSupport::kPinned},
+                                              {"clamped", StaticsTopSupport::kClamped},
+                                              {"free", StaticsTopSupport::kFree}};
 const Names<SnakingMass> kSnakingMass = {
     {"pipe", SnakingMass::kPipe},
     {"pipe_and_internal_mud", SnakingMass::kPipeAndInternalMud},
@@ -165,15 +178,30 @@ void read_snaking(const JsonObject& a, model::SnakingSettings& m) {
 void read_statics(const JsonObject& a, model::StaticsSettings& m) {
   const nlohmann::json* v = block(a, "statics");
   if (v == nullptr) return;
-  const JsonObject o(*v, a.path("statics"), a.system(),
-                     {"model_length", "contact_stiffness", "contact_smoothing", "friction",
-                      "load_steps", "max_iterations", "force_tolerance", "displacement_tolerance"});
+  const JsonObject o(
+      *v, a.path("statics"), a.system(),
+      {"model_length", "contact_stiffness", "contact_smoothing", "friction", "friction_factor",
+       "bit", "top", "load_steps", "max_iterations", "force_tolerance", "displacement_tolerance"});
   o.quantity("model_length", D::kLength, F::kDefault, m.model_length, Check::kNonNegative);
   o.quantity("contact_stiffness", D::kStiffness, F::kDefault, m.contact_stiffness,
              Check::kNonNegative);
   o.quantity("contact_smoothing", D::kLength, F::kSmallLength, m.contact_smoothing,
              Check::kPositive);
-  o.boolean("friction", m.friction);
+  // friction: true (= "auto") / false (= "none") as in version 1 files, or a mode name.
+  if (const nlohmann::json* f = o.get("friction"); f != nullptr && f->is_boolean()) {
+    m.friction = f->get<bool>() ? StaticsFriction::kAuto : StaticsFriction::kNone;
+  } else {
+    o.enumeration("friction", m.friction, kStaticsFriction);
+  }
+  if (o.has("friction_factor")) {
+    o.quantity("friction_factor", D::kDimensionless, F::kDefault, m.friction_factor,
+               Check::kNonNegative);
+    if (m.friction_factor > 2.0) {
+      throw InputError(o.path("friction_factor"), "must be in 0..2 (Coulomb friction factor)");
+    }
+  }
+  o.enumeration("bit", m.bit, kStaticsBit);
+  o.enumeration("top", m.top, kStaticsTop);
   o.integer("load_steps", m.load_steps, 1, 10000);
   o.integer("max_iterations", m.max_iterations, 1, 100000);
   o.quantity("force_tolerance", D::kDimensionless, F::kDefault, m.force_tolerance,
@@ -256,16 +284,17 @@ nlohmann::ordered_json analysis_to_json(const model::AnalysisSettings& a, units:
   j["mesh"] = {{"max_element_length_bha", q(a.mesh.max_element_length_bha, D::kLength)},
                {"max_element_length_pipe", q(a.mesh.max_element_length_pipe, D::kLength)}};
   const model::ModalSettings& m = a.modal;
-  j["modal"] = {{"mode_count", m.mode_count},
-                {"model_length", q(m.model_length, D::kLength)},
-                {"top_boundary", name_of(m.top_boundary, kTopBoundary)},
-                {"gravity_foundation", m.gravity_foundation ? nlohmann::ordered_json(*m.gravity_foundation)
-                                                            : nlohmann::ordered_json("auto")},
-                {"added_mass", name_of(m.added_mass, kAddedMass)},
-                {"bit_axial", name_of(m.bit_axial, kBitAxial)},
-                {"bit_axial_stiffness", q(m.bit_axial_stiffness, D::kStiffness)},
-                {"bit_torsional_stiffness", q(m.bit_torsional_stiffness, D::kRotationalStiffness)},
-                {"avoid_band", m.avoid_band}};
+  j["modal"] = {
+      {"mode_count", m.mode_count},
+      {"model_length", q(m.model_length, D::kLength)},
+      {"top_boundary", name_of(m.top_boundary, kTopBoundary)},
+      {"gravity_foundation", m.gravity_foundation ? nlohmann::ordered_json(*m.gravity_foundation)
+                                                  : nlohmann::ordered_json("auto")},
+      {"added_mass", name_of(m.added_mass, kAddedMass)},
+      {"bit_axial", name_of(m.bit_axial, kBitAxial)},
+      {"bit_axial_stiffness", q(m.bit_axial_stiffness, D::kStiffness)},
+      {"bit_torsional_stiffness", q(m.bit_torsional_stiffness, D::kRotationalStiffness)},
+      {"avoid_band", m.avoid_band}};
   j["lateral_map"] = {{"mode_count", a.lateral_map.mode_count},
                       {"wob", range_to_json(a.lateral_map.wob, D::kForce, sys)}};
   const model::NatfreqSettings& n = a.natfreq;
@@ -295,11 +324,14 @@ nlohmann::ordered_json analysis_to_json(const model::AnalysisSettings& a, units:
       {"model_length", q(s.model_length, D::kLength)},
       {"contact_stiffness", q(s.contact_stiffness, D::kStiffness)},
       {"contact_smoothing", q(s.contact_smoothing, D::kLength, F::kSmallLength)},
-      {"friction", s.friction},
+      {"friction", name_of(s.friction, kStaticsFriction)},
+      {"bit", name_of(s.bit, kStaticsBit)},
+      {"top", name_of(s.top, kStaticsTop)},
       {"load_steps", s.load_steps},
       {"max_iterations", s.max_iterations},
       {"force_tolerance", s.force_tolerance},
       {"displacement_tolerance", q(s.displacement_tolerance, D::kLength, F::kSmallLength)}};
+  if (s.friction_factor >= 0.0) j["statics"]["friction_factor"] = s.friction_factor;
   const model::ForcedSettings& f = a.forced;
   j["forced"] = {{"rpm", range_to_json(f.rpm, D::kAngularVelocity, sys)},
                  {"loss_factor", f.loss_factor},

@@ -16,10 +16,27 @@ StaticsOptions StaticsOptions::from_study(const model::Study& study) {
   o.torque_on_bit = study.operating.torque_on_bit;
   o.contact_stiffness = s.contact_stiffness;
   o.contact_smoothing = s.contact_smoothing;
-  if (s.friction) {
-    o.friction =
-        study.operating.rotary_speed != 0.0 ? FrictionMode::kRotating : FrictionMode::kHoisting;
+  switch (s.friction) {
+    case model::StaticsFriction::kNone:
+      o.friction = FrictionMode::kNone;
+      break;
+    case model::StaticsFriction::kAuto:
+      o.friction =
+          study.operating.rotary_speed != 0.0 ? FrictionMode::kRotating : FrictionMode::kHoisting;
+      break;
+    case model::StaticsFriction::kHoisting:
+      o.friction = FrictionMode::kHoisting;
+      break;
+    case model::StaticsFriction::kLowering:
+      o.friction = FrictionMode::kLowering;
+      break;
+    case model::StaticsFriction::kRotating:
+      o.friction = FrictionMode::kRotating;
+      break;
   }
+  o.friction_factor = s.friction_factor;
+  o.bit = s.bit;
+  o.top = s.top;
   o.load_steps = s.load_steps;
   o.max_iterations = s.max_iterations;
   o.force_tolerance = s.force_tolerance;
@@ -39,7 +56,7 @@ void StaticsOptions::validate() const {
     throw InputError("analysis.statics.contact_smoothing", "must be in (0, 0.01) m");
   }
   if (!finite(friction_factor) || friction_factor > 2.0) {
-    throw InputError("analysis.statics.friction", "friction factor must be <= 2");
+    throw InputError("analysis.statics.friction_factor", "friction factor must be <= 2");
   }
   if (load_steps < 1 || load_steps > 10000) {
     throw InputError("analysis.statics.load_steps", "must be in 1..10000");

@@ -121,7 +121,7 @@ Table modal_mode_table(const pro::ModalResult& r) {
       .add_column(col("Axial share", "axial_share", Dimension::kDimensionless))
       .add_column(col("Torsional share", "torsional_share", Dimension::kDimensionless));
   for (const pro::Mode& m : r.modes) {
-    t.add_row({static_cast<double>(m.index), 2.0 * units::kPi * m.frequency_hz,
+    t.add_row({std::to_string(m.index), 2.0 * units::kPi * m.frequency_hz,
                std::string(pro::mode_kind_name(m.kind)), m.lateral_share, m.axial_share,
                m.torsional_share});
   }
@@ -140,7 +140,7 @@ Table modal_critical_speed_table(const pro::ModalResult& r) {
       .add_column(col("Band high", "band_high_rad_s", Dimension::kAngularVelocity,
                       Flavour::kDefault, "rpm"));
   for (const pro::CriticalSpeed& c : r.critical_speeds) {
-    t.add_row({static_cast<double>(c.mode), std::string(pro::mode_kind_name(c.kind)), c.label,
+    t.add_row({std::to_string(c.mode), std::string(pro::mode_kind_name(c.kind)), c.label,
                c.rpm * units::kRpm, c.band_low * units::kRpm, c.band_high * units::kRpm});
   }
   return t;

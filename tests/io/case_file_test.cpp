@@ -141,6 +141,31 @@ TEST(CaseFile, WrongTypes) {
   expect_error(d, "analysis.modal.top_boundary", "valid values: pinned, clamped, free, continued");
 }
 
+TEST(CaseFile, StaticsFrictionModeAndSupports) {
+  json d = base_case();
+  d["analysis"] = {{"statics", {{"friction", true}}}};
+  EXPECT_EQ(parse(d).analysis.statics.friction, model::StaticsFriction::kAuto);  // version 1 files
+  d["analysis"]["statics"]["friction"] = false;
+  EXPECT_EQ(parse(d).analysis.statics.friction, model::StaticsFriction::kNone);
+  d["analysis"]["statics"] = {
+      {"friction", "rotating"}, {"friction_factor", 0.35}, {"bit", "contact"}, {"top", "free"}};
+  const model::StaticsSettings s = parse(d).analysis.statics;
+  EXPECT_EQ(s.friction, model::StaticsFriction::kRotating);
+  EXPECT_DOUBLE_EQ(s.friction_factor, 0.35);
+  EXPECT_EQ(s.bit, model::StaticsBitSupport::kContact);
+  EXPECT_EQ(s.top, model::StaticsTopSupport::kFree);
+  EXPECT_LT(parse(base_case()).analysis.statics.friction_factor, 0.0);  // from the hole sections
+  d["analysis"]["statics"] = {{"friction", "sliding"}};
+  expect_error(d, "analysis.statics.friction",
+               "valid values: none, auto, hoisting, lowering, rotating");
+  d["analysis"]["statics"] = {{"friction_factor", 2.5}};
+  expect_error(d, "analysis.statics.friction_factor", "0..2");
+  d["analysis"]["statics"] = {{"bit", "clamped"}};
+  expect_error(d, "analysis.statics.bit", "valid values: pinned, contact");
+  d["analysis"]["statics"] = {{"top", "hanging"}};
+  expect_error(d, "analysis.statics.top", "valid values: pinned, clamped, free");
+}
+
 TEST(CaseFile, UnknownUnitAndNonFiniteValues) {
   json d = base_case();
   d["bha"][1]["od"] = "6.75 furlong";
@@ -288,7 +313,8 @@ model::Study full_study(units::UnitSystem system) {
     "snaking": {"mass": "pipe", "wob": {"from": "0 kN", "to": "100 kN", "steps": 10},
                 "use_tool_joint_clearance": true},
     "statics": {"model_length": "150 m", "contact_stiffness": "1e7 N/m",
-                "contact_smoothing": "0.2 mm", "friction": true, "load_steps": 8,
+                "contact_smoothing": "0.2 mm", "friction": "lowering",
+                "friction_factor": 0.28, "bit": "contact", "top": "clamped", "load_steps": 8,
                 "max_iterations": 80, "force_tolerance": 1e-7,
                 "displacement_tolerance": "1e-6 m"},
     "forced": {"rpm": {"from": "30 rpm", "to": "250 rpm", "steps": 100}, "loss_factor": 0.03,

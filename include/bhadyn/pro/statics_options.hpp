@@ -9,19 +9,12 @@
 
 namespace bhadyn::pro {
 
-// How the bit is held laterally.
-enum class BitSupport {
-  kPinned,   // lateral pin at the hole centre (the bit drills the hole; reference.md 3.4)
-  kContact,  // penalty contact at the bit gauge radius like every other node
-};
+// How the bit is held laterally (model/settings.hpp; reference.md 3.4 uses kPinned).
+using BitSupport = model::StaticsBitSupport;
 
-// Top of the model: the hook carries the axial load and the rotary table the torque in both
-// cases (u3 and theta3 fixed).
-enum class StaticsTop {
-  kPinned,   // lateral displacement fixed at the hole centre
-  kClamped,  // lateral displacement and rotations fixed (tangent to the hole)
-  kFree,     // laterally free: the top node rests on the wall through its contact like the others
-};
+// Top of the model: the hook carries the axial load and the rotary table the torque in every
+// case (u3 and theta3 fixed); laterally pinned, clamped or free (model/settings.hpp).
+using StaticsTop = model::StaticsTopSupport;
 
 struct StaticsOptions {
   // [m] model top from the bit; 0 = the BHA plus three stands (82.3 m) of the string above it,
@@ -53,9 +46,9 @@ struct StaticsOptions {
   double displacement_tolerance = 1e-8;  // [m] ||du||_inf (plus 1e-9 ||u||_inf)
   bool line_search = true;
 
-  // Options from the study: operating WOB and torque, analysis.statics, analysis.mesh and
-  // analysis.modal.added_mass, friction on when analysis.statics.friction (rotating when the
-  // operating rotary speed is not zero, else hoisting).
+  // Options from the study: operating WOB and torque, analysis.statics (friction mode and
+  // factor, bit and top supports, solver settings), analysis.mesh and analysis.modal.added_mass.
+  // Friction "auto" is rotating when the operating rotary speed is not zero, else hoisting.
   static StaticsOptions from_study(const model::Study& study);
   void validate() const;  // InputError naming "analysis.statics.*"
 };
