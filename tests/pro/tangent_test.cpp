@@ -96,8 +96,32 @@ TEST(ContactTangent, CurvatureTermIsNormalForceOverRadius) {
   const Eigen::Vector2d v(-(cp.clearance + 1e-3), 0.0);
   const ContactResponse r = contact_response(cp, v, FrictionMode::kNone, 1.0);
   const double rho = std::sqrt(v.squaredNorm() + cp.smoothing * cp.smoothing);
-  EXPECT_NEAR(r.tangent(1, 1), r.normal_force / rho, 1e-9 * r.normal_force / rho);
+  const double fn = r.normal_force * rho / v.norm();  // F_n (normal_force is |F_n n|)
+  EXPECT_NEAR(r.tangent(1, 1), fn / rho, 1e-9 * fn / rho);
   EXPECT_NEAR(r.tangent(0, 0), cp.stiffness, 1e-5 * cp.stiffness);  // n.n = 1 - O(delta^2 / c^2)
+}
+
+TEST(ContactTangent, ZeroClearanceContactAtTheCentreTransmitsNoForceAndNoFriction) {
+  // A full-gauge bit or stabilizer (c = 0) on the hole axis: the regularised penalty F_n =
+  // k delta / 2 is not a force on the wall; what acts is |F_n n| = F_n |v| / rho -> 0, and the
+  // friction follows it (a spurious mu k delta / 2 R torque otherwise).
+  ContactPoint cp;
+  cp.clearance = 0.0;
+  cp.stiffness = 1e9;
+  cp.friction = 0.3;
+  cp.contact_radius = 0.108;
+  const ContactResponse centre =
+      contact_response(cp, Eigen::Vector2d(1e-9, 0.0), FrictionMode::kRotating, 1.0);
+  EXPECT_LT(centre.normal_force, 1e-3 * cp.stiffness * cp.smoothing);
+  EXPECT_LT(std::abs(centre.residual(5)), 1e-3 * cp.stiffness * cp.smoothing * cp.contact_radius);
+  // Far from the centre (|v| >> delta) it is the penalty force itself, to (delta / |v|)^2.
+  const Eigen::Vector2d v(0.0, 5e-3);
+  const ContactResponse off = contact_response(cp, v, FrictionMode::kRotating, 1.0);
+  const double rho = std::hypot(v.norm(), cp.smoothing);
+  const double fn = cp.stiffness * (rho - 0.5 * cp.smoothing);
+  EXPECT_NEAR(off.normal_force, fn, 1e-3 * fn);
+  EXPECT_NEAR(off.residual.head<2>().norm(), std::hypot(1.0, cp.friction) * off.normal_force,
+              1e-9 * fn);
 }
 
 class ModelTangent : public ::testing::TestWithParam<FrictionMode> {};
@@ -150,6 +174,18 @@ TEST_P(ModelTangent, WholeModelInA3DHoleMatchesFiniteDifferences) {
     worst = std::max(worst, (col - k.col(j)).cwiseAbs().maxCoeff());
   }
   EXPECT_LT(worst, 1e-6 * k.cwiseAbs().maxCoeff());
+
+  // The Newton solver's fixed-pattern reduced tangent is the same matrix as bc.reduce(full).
+  fem::PatternAssembler reduced = model.tangent_assembler();
+  const ModelEvaluation ev_reduced = model.evaluate(u, lambda, reduced);
+  EXPECT_EQ((ev_reduced.residual - ev.residual).cwiseAbs().maxCoeff(), 0.0);
+  const Eigen::MatrixXd kr(reduced.matrix());
+  const Eigen::MatrixXd kf(model.constraints().reduce(ev.tangent));
+  EXPECT_LT((kr - kf).cwiseAbs().maxCoeff(), 1e-12 * kf.cwiseAbs().maxCoeff());
+  // Assembling again into the same object starts from zero.
+  model.evaluate(u, lambda, reduced);
+  EXPECT_LT((Eigen::MatrixXd(reduced.matrix()) - kf).cwiseAbs().maxCoeff(),
+            1e-12 * kf.cwiseAbs().maxCoeff());
 }
 
 INSTANTIATE_TEST_SUITE_P(Friction, ModelTangent,
