@@ -11,7 +11,7 @@
 namespace bhadyn::pro {
 
 EquilibriumSolution solve_stepped(const StaticModel& model, Eigen::VectorXd start,
-                                  double lambda_start);
+                                  double lambda_start, int max_iterations);
 
 namespace {
 
@@ -75,7 +75,7 @@ std::string where(const StaticModel& model, int dof) {
 }  // namespace
 
 EquilibriumSolution solve_stepped(const StaticModel& model, Eigen::VectorXd start,
-                                  double lambda_start) {
+                                  double lambda_start, int max_iterations) {
   const auto t0 = std::chrono::steady_clock::now();
   const StaticsOptions& o = model.options();
   const fem::DofConstraints& bc = model.constraints();
@@ -98,7 +98,7 @@ EquilibriumSolution solve_stepped(const StaticModel& model, Eigen::VectorXd star
     ModelEvaluation ev;
     Eigen::VectorXd r = reduced_residual(u, lambda, &ev, true);
     const double f_ref = std::max({(lambda * model.external_load()).norm(), r.norm(), 1.0});
-    for (int it = 1; it <= o.max_iterations; ++it) {
+    for (int it = 1; it <= max_iterations; ++it) {
       inc.iterations = it;
       std::string why;
       if (!solver.factorize(tangent.matrix(), why)) {
@@ -164,7 +164,7 @@ EquilibriumSolution solve_stepped(const StaticModel& model, Eigen::VectorXd star
       }
       if (!std::isfinite(inc.residual)) break;
     }
-    inc.why = "no convergence in " + std::to_string(o.max_iterations) + " iterations";
+    inc.why = "no convergence in " + std::to_string(max_iterations) + " iterations";
     return inc;
   };
 
@@ -246,20 +246,20 @@ EquilibriumSolution solve_stepped(const StaticModel& model, Eigen::VectorXd star
 
 namespace {
 EquilibriumSolution solve_from(const StaticModel& model, const Eigen::VectorXd& start,
-                               double lambda_start) {
+                               double lambda_start, int max_iterations) {
   // Penalty continuation: contact-set iterations with stiff penalties chatter (a node pushed
   // into the wall is released one neighbour at a time), soft ones converge in a few dozen
   // iterations. So the load path is followed with the penalty capped at kSoftPenalty and the
   // stiffness is then raised by x10 per stage at full load, each stage starting from the last.
   constexpr double kSoftPenalty = 1e7;  // [N/m]
   const double k_max = model.max_contact_stiffness();
-  if (k_max <= kSoftPenalty) return solve_stepped(model, start, lambda_start);
+  if (k_max <= kSoftPenalty) return solve_stepped(model, start, lambda_start, max_iterations);
   EquilibriumSolution sol =
-      solve_stepped(model.with_penalty_cap(kSoftPenalty), start, lambda_start);
+      solve_stepped(model.with_penalty_cap(kSoftPenalty), start, lambda_start, max_iterations);
   for (double cap = 10.0 * kSoftPenalty; sol.report.ok(); cap *= 10.0) {
     const bool last = cap >= k_max;
     EquilibriumSolution next =
-        solve_stepped(last ? model : model.with_penalty_cap(cap), sol.u, 1.0);
+        solve_stepped(last ? model : model.with_penalty_cap(cap), sol.u, 1.0, max_iterations);
     next.report.history.insert(next.report.history.begin(), sol.report.history.begin(),
                                sol.report.history.end());
     next.total_iterations += sol.total_iterations;
@@ -280,20 +280,50 @@ EquilibriumSolution solve_from(const StaticModel& model, const Eigen::VectorXd& 
 
 EquilibriumSolution solve_equilibrium(const StaticModel& model) {
   // Start from the soft-string guess (string nodes on the wall); when that fails, from the hole
-  // axis (the guess is wrong where the string hangs free, e.g. near-vertical sections).
+  // axis (the guess is wrong where the string hangs free, e.g. near-vertical sections); when
+  // both fail, the soft-string start once more with four times the iterations per increment:
+  // penalty contact sets can cycle for a long time before they settle (the motor example at
+  // 120 kN WOB needs about 100 iterations in its first increment), and cutting the increment
+  // there only moves the cycle to a smaller load.
+  const int iterations = model.options().max_iterations;
   const Eigen::VectorXd guess = model.initial_guess();
   // The soft-string guess is a state at full load (the string straightened, on the wall where
   // the soft-string load pushes it): it is used at lambda = 1 directly. Starting the load path at
   // lambda << 1 from it is inconsistent (nodes pressed into the wall by loads that are not yet
   // applied). When the full-load solve fails, the load steps cut back from there as usual.
-  EquilibriumSolution sol = solve_from(model, guess, guess.any() ? 1.0 : 0.0);
-  if (!sol.report.ok() && sol.report.status != SolveStatus::kUnstable && guess.any()) {
-    EquilibriumSolution retry = solve_from(model, Eigen::VectorXd::Zero(model.dof_count()), 0.0);
-    retry.report.elapsed_seconds += sol.report.elapsed_seconds;
-    retry.total_iterations += sol.total_iterations;
-    if (retry.report.ok()) retry.report.message += " (restarted from the hole axis)";
-    return retry;
+  const double guess_lambda = guess.any() ? 1.0 : 0.0;
+  EquilibriumSolution sol = solve_from(model, guess, guess_lambda, iterations);
+  auto failed = [](const EquilibriumSolution& s) {
+    return !s.report.ok() && s.report.status != SolveStatus::kUnstable;
+  };
+  if (!failed(sol)) return sol;
+  double elapsed = sol.report.elapsed_seconds;
+  int total = sol.total_iterations;
+  if (guess.any()) {
+    EquilibriumSolution retry =
+        solve_from(model, Eigen::VectorXd::Zero(model.dof_count()), 0.0, iterations);
+    elapsed += retry.report.elapsed_seconds;
+    total += retry.total_iterations;
+    if (!failed(retry)) {
+      if (retry.report.ok()) retry.report.message += " (restarted from the hole axis)";
+      retry.report.elapsed_seconds = elapsed;
+      retry.total_iterations = total;
+      return retry;
+    }
+    sol = std::move(retry);
   }
+  EquilibriumSolution patient = solve_from(model, guess, guess_lambda, 4 * iterations);
+  patient.report.elapsed_seconds += elapsed;
+  patient.total_iterations += total;
+  if (!failed(patient)) {
+    if (patient.report.ok()) {
+      patient.report.message +=
+          " (third start, " + std::to_string(4 * iterations) + " iterations per increment)";
+    }
+    return patient;
+  }
+  sol.report.elapsed_seconds = patient.report.elapsed_seconds;
+  sol.total_iterations = patient.total_iterations;
   return sol;
 }
 
