@@ -197,7 +197,12 @@ TEST(AnalysisPlots, BucklingScreenForceIsWobMinusWeightBelow) {
 }
 
 TEST(PlotCatalog, AnalysisPlotsBuildOnTheMainExample) {
-  const model::Study s = example("rotary-pendulum-12in.json");
+  model::Study s = example("rotary-pendulum-12in.json");
+  // Every plot is built; the forced map on a 3 x 9 grid instead of the case's 31 x 171 (the
+  // statics and modal analysis of each WOB row dominate; the map itself is tested in
+  // forced_plots_test.cpp).
+  s.analysis.lateral_map.wob = model::Range{0.0, 100.0 * units::kKilonewton, 2};
+  s.analysis.forced.rpm = model::Range{40.0 * units::kRpm, 200.0 * units::kRpm, 8};
   for (const PlotEntry& e : plot_catalog()) {
     SCOPED_TRACE(e.name);
     if (!e.unavailable.empty()) {
