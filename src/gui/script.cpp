@@ -1,10 +1,8 @@
-// [SECTION] parsing   [SECTION] running
+// Running UI scripts (parsing: script_parse.cpp).
 #include "bhadyn/gui/script.hpp"
 
-#include <charconv>
 #include <chrono>
 #include <fstream>
-#include <map>
 #include <ostream>
 #include <thread>
 
@@ -15,116 +13,10 @@
 
 namespace bhadyn::gui {
 
-// [SECTION] parsing --------------------------------------------------------------------------
-
-namespace {
-
-struct VerbSpec {
-  int min_args;
-  int max_args;
-};
-
-const std::map<std::string, VerbSpec>& verbs() {
-  static const std::map<std::string, VerbSpec> v = {
-      {"open", {1, 1}},       {"tab", {1, 1}},   {"click", {1, 1}},      {"set", {2, 2}},
-      {"select", {1, 1}},     {"wait", {0, 1}},  {"screenshot", {1, 1}}, {"expect", {1, 1}},
-      {"expect-not", {1, 1}}, {"units", {1, 1}}, {"frames", {1, 1}},     {"dump-table", {2, 2}},
-  };
-  return v;
-}
-
-std::vector<std::string> tokens(std::string_view line, int number, const std::string& file) {
-  std::vector<std::string> out;
-  std::size_t i = 0;
-  while (i < line.size()) {
-    if (line[i] == ' ' || line[i] == '\t' || line[i] == '\r') {
-      ++i;
-      continue;
-    }
-    if (line[i] == '#') break;
-    std::string tok;
-    if (line[i] == '"') {
-      ++i;
-      bool closed = false;
-      while (i < line.size()) {
-        if (line[i] == '\\' && i + 1 < line.size()) {
-          tok += line[i + 1];
-          i += 2;
-        } else if (line[i] == '"') {
-          closed = true;
-          ++i;
-          break;
-        } else {
-          tok += line[i++];
-        }
-      }
-      if (!closed) throw InputError("line " + std::to_string(number), "unterminated quote", file);
-    } else {
-      while (i < line.size() && line[i] != ' ' && line[i] != '\t' && line[i] != '\r')
-        tok += line[i++];
-    }
-    out.push_back(tok);
-  }
-  return out;
-}
-
-}  // namespace
-
-std::vector<ScriptLine> parse_script(std::string_view text, const std::string& file_label) {
-  std::vector<ScriptLine> lines;
-  int number = 0;
-  std::size_t pos = 0;
-  while (pos <= text.size()) {
-    std::size_t end = text.find('\n', pos);
-    if (end == std::string_view::npos) end = text.size();
-    const std::string_view raw = text.substr(pos, end - pos);
-    ++number;
-    pos = end + 1;
-    std::vector<std::string> t = tokens(raw, number, file_label);
-    if (t.empty()) continue;
-    const std::string where = "line " + std::to_string(number);
-    const auto it = verbs().find(t[0]);
-    if (it == verbs().end()) {
-      throw InputError(where,
-                       "unknown command '" + t[0] +
-                           "' (open, tab, click, set, select, wait, screenshot, expect, "
-                           "expect-not, dump-table, units, frames)",
-                       file_label);
-    }
-    const int n = static_cast<int>(t.size()) - 1;
-    if (n < it->second.min_args || n > it->second.max_args) {
-      throw InputError(where,
-                       "'" + t[0] + "' takes " + std::to_string(it->second.min_args) +
-                           (it->second.max_args != it->second.min_args
-                                ? "-" + std::to_string(it->second.max_args)
-                                : "") +
-                           " argument(s), got " + std::to_string(n),
-                       file_label);
-    }
-    ScriptLine l;
-    l.number = number;
-    l.verb = t[0];
-    l.args.assign(t.begin() + 1, t.end());
-    l.text = std::string(raw);
-    while (!l.text.empty() && (l.text.back() == '\r' || l.text.back() == ' '))
-      l.text.pop_back();
-    lines.push_back(std::move(l));
-    if (end == text.size()) break;
-  }
-  return lines;
-}
-
-// [SECTION] running --------------------------------------------------------------------------
-
 namespace {
 
 constexpr int kActionFrames = 6;  // frames a scripted action may take to find its widget
 constexpr int kSettleFrames = 2;  // frames drawn after an action so its effect is on screen
-
-bool parse_int(const std::string& s, int& out) {
-  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), out);
-  return ec == std::errc() && end == s.data() + s.size();
-}
 
 std::string visible_summary() {
   std::string out;
@@ -164,10 +56,13 @@ ScriptResult run_script(App& app, FrameDriver& driver, const std::vector<ScriptL
   frames(2);  // first frames lay out the windows
   for (const ScriptLine& l : lines) {
     log << "[" << l.number << "] " << l.text << "\n";
-    std::string error;
+    // Lines built in code have not been through parse_script: the same argument checks first.
+    std::string error = script_argument_error(l);
     const std::string& verb = l.verb;
     const std::vector<std::string>& a = l.args;
-    if (verb == "open") {
+    if (!error.empty()) {
+      // reported below
+    } else if (verb == "open") {
       if (!app.open(a[0])) error = app.status();
       frames(kSettleFrames);
     } else if (verb == "tab") {
@@ -181,35 +76,24 @@ ScriptResult run_script(App& app, FrameDriver& driver, const std::vector<ScriptL
       error = act();
     } else if (verb == "select") {
       int row = 0;
-      if (!parse_int(a[0], row) || row < 0) {
-        error = "row must be an integer >= 0, got '" + a[0] + "'";
-      } else {
-        automation().request_select(row);
-        error = act();
-      }
+      parse_script_int(a[0], row);
+      automation().request_select(row);
+      error = act();
     } else if (verb == "wait") {
       double limit = 300.0;
-      if (!a.empty()) {
-        int s = 0;
-        if (!parse_int(a[0], s) || s <= 0) {
-          error = "wait takes whole seconds > 0, got '" + a[0] + "'";
+      int seconds = 0;
+      if (!a.empty() && parse_script_int(a[0], seconds)) limit = seconds;
+      const auto t0 = std::chrono::steady_clock::now();
+      while (app.runner.busy()) {
+        draw();
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+        if (std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() > limit) {
+          error = app.runner.running_label() + " still running after " +
+                  render::format_value(limit) + " s";
+          break;
         }
-        limit = s;
       }
-      if (error.empty()) {
-        const auto t0 = std::chrono::steady_clock::now();
-        while (app.runner.busy()) {
-          draw();
-          std::this_thread::sleep_for(std::chrono::milliseconds(10));
-          if (std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() >
-              limit) {
-            error = app.runner.running_label() + " still running after " +
-                    render::format_value(limit) + " s";
-            break;
-          }
-        }
-        frames(kSettleFrames);
-      }
+      frames(kSettleFrames);
     } else if (verb == "screenshot") {
       frames(1);
       try {
@@ -248,21 +132,12 @@ ScriptResult run_script(App& app, FrameDriver& driver, const std::vector<ScriptL
         log << "    wrote " << a[1] << " (" << found->rows.size() << " rows)\n";
       }
     } else if (verb == "units") {
-      if (a[0] == "oilfield") {
-        app.units = units::UnitSystem::kOilfield;
-      } else if (a[0] == "si") {
-        app.units = units::UnitSystem::kSi;
-      } else {
-        error = "units are 'oilfield' or 'si', got '" + a[0] + "'";
-      }
+      app.units = a[0] == "si" ? units::UnitSystem::kSi : units::UnitSystem::kOilfield;
       frames(kSettleFrames);
     } else if (verb == "frames") {
       int n = 0;
-      if (!parse_int(a[0], n) || n < 0 || n > 100000) {
-        error = "frames takes a count 0..100000, got '" + a[0] + "'";
-      } else {
-        frames(n);
-      }
+      parse_script_int(a[0], n);
+      frames(n);
     }
     if (!error.empty()) {
       return {false, l.number, "line " + std::to_string(l.number) + ": " + l.text + ": " + error};

@@ -7,7 +7,8 @@
 # Input layout per target (see tests/fuzz/fuzz_checks.hpp):
 #   case_file, tool_library: the file as is;
 #   survey_csv: one byte (odd: SI default units) + the CSV text;
-#   quantity: three bytes (dimension index, unit system, flavour) + the text.
+#   quantity: three bytes (dimension index, unit system, flavour) + the text;
+#   gui_script: the script as is.
 set -euo pipefail
 target=${1:?usage: corpus.sh TARGET OUTDIR}
 out=${2:?usage: corpus.sh TARGET OUTDIR}
@@ -105,8 +106,28 @@ case $target in
       done
     } | sort -u >"$dict"
     ;;
+  gui_script)
+    # Seeds: the shipped scripts (tests/gui/scripts, docs/images) and the example in docs/gui.md.
+    copy_seeds '' s "$root"/tests/gui/scripts/*.txt "$root"/docs/images/*.txt "${regressions[@]}"
+    awk '/^Example \(the CTest session/ { on = 1 } on && /^```$/ { if (in_block) exit; in_block = 1; next }
+      in_block' "$root/docs/gui.md" >"$out/seeds/docs_gui_md.txt"
+    printf 'units si\nframes 3\nwait 5\nselect 0\nexpect-not "x \\"y\\" \\\\"\n' \
+      >"$out/seeds/numbers.txt"
+    {
+      # The verbs, as the parser lists them (src/gui/script_parse.cpp), and their keywords.
+      sed -n '/^const std::vector<std::string>& script_verbs/,/^}/p' \
+        "$root/src/gui/script_parse.cpp" | grep -oE '"[a-z-]+"' | tr -d '"' |
+        while read -r v; do emit "$v"; emit "$v "; emit "
+$v "; done
+      for t in oilfield si '"' '\"' '\\' '#' ' ' $'\t' $'\r\n' $'\n' 0 1 300 100000 100001 \
+        2147483648 -1 '"bha[2].od"' '"6.75 in"' '"Critical speeds"' '"Analysis"' @CASE@; do
+        emit "$t"
+      done
+    } | sort -u >"$dict"
+    ;;
   *)
-    echo "corpus.sh: unknown target '$target' (case_file, quantity, survey_csv, tool_library)" >&2
+    echo "corpus.sh: unknown target '$target' (case_file, quantity, survey_csv, tool_library," \
+      "gui_script)" >&2
     exit 2
     ;;
 esac

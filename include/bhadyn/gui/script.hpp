@@ -18,6 +18,7 @@
 //   frames N               draw N more frames
 //
 // A failing line stops the script: run_script returns its number and the reason.
+// Parsing is in script_parse.hpp (no GL needed), running here.
 
 #include <filesystem>
 #include <iosfwd>
@@ -27,19 +28,13 @@
 
 #include "bhadyn/gui/app.hpp"
 #include "bhadyn/gui/driver.hpp"
+#include "bhadyn/gui/script_parse.hpp"
 
 namespace bhadyn::gui {
 
-struct ScriptLine {
-  int number = 0;  // 1-based line in the file
-  std::string verb;
-  std::vector<std::string> args;
-  std::string text;  // the line as written
-};
-
-// Splits a script into commands; throws InputError("line N", ...) on a syntax error (unknown
-// verb, wrong argument count, unterminated quote).
-std::vector<ScriptLine> parse_script(std::string_view text, const std::string& file_label);
+// parse_script (bhadyn/gui/script_parse.hpp) splits a script into commands and throws
+// InputError("line N", ...) on a syntax error (unknown verb, wrong argument count, unterminated
+// quote, a number or keyword argument that is not one) before anything runs.
 
 struct ScriptResult {
   bool ok = true;
