@@ -71,7 +71,9 @@ std::string format_value(double value) {
       s.pop_back();
     if (s.back() == '.') s.pop_back();
   }
-  if (s == "-0") s = "0";
+  // A new string rather than `s = "0"`: gcc 12 at -O2 with -fsanitize=address,undefined reports a
+  // false -Wrestrict overlap for that assignment after the pop_back loop (an error under -Werror).
+  if (s == "-0") return std::string("0");
   return s;
 }
 
