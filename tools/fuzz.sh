@@ -31,6 +31,7 @@ if [[ ! " ${targets[*]} " == *" $target "* ]]; then
 fi
 
 if [[ ! -f $dir/build.ninja ]]; then
+  tools/setup-debian.sh # clang, libFuzzer and the sanitizer runtimes
   launcher=()
   if command -v ccache >/dev/null; then launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache); fi
   # Warnings are policed by the gcc build (BHADYN_WERROR there); clang may warn differently.

@@ -11,8 +11,10 @@ packages=(
   libeigen3-dev libsuitesparse-dev libspectra-dev
   # file formats and CLI
   nlohmann-json3-dev libcli11-dev
-  # rendering and GUI: OSMesa, OpenGL, GLFW, Dear ImGui (+ stb for PNG), assimp, fonts
-  libosmesa6-dev libgl-dev libglfw3-dev libimgui-dev libstb-dev libassimp-dev fonts-dejavu-core
+  # rendering and GUI: OSMesa, OpenGL (+ Mesa's software DRI driver for the Xvfb window tests),
+  # GLFW, Dear ImGui (+ stb for PNG), assimp, fonts
+  libosmesa6-dev libgl-dev libgl1-mesa-dri libglfw3-dev libimgui-dev libstb-dev libassimp-dev
+  fonts-dejavu-core
   # tests: GoogleTest, a virtual X server for the windowed GUI test, xdotool to click in it
   libgtest-dev libgmock-dev xvfb xauth xdotool
   # independent FE cross-check (CalculiX)

@@ -27,11 +27,30 @@ foreach(name session failing)
 endforeach()
 
 set(bhadyn_exe $<TARGET_FILE:bhadyn>)
+# The window tests run bhadyn in a GLFW window on a virtual X server. Under the sanitizers
+# (docs/reliability.md, S4) Mesa's software DRI driver is preloaded so that it stays mapped until
+# exit: glfwTerminate unloads it, and LeakSanitizer then no longer sees the driver's static data,
+# so two 56-byte blocks that only the driver's globals point to are reported as leaked from an
+# "<unknown module>". Kept mapped, the driver's globals are scanned like any other library's and
+# every leak of bhadyn's own code is still reported. The ASan runtime must come first.
+set(xvfb_run "unset WAYLAND_DISPLAY && xvfb-run -a -s '-screen 0 1600x1000x24'")
+if(BHADYN_SANITIZE)
+  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so
+                  OUTPUT_VARIABLE asan_runtime OUTPUT_STRIP_TRAILING_WHITESPACE)
+  find_file(BHADYN_SWRAST_DRI swrast_dri.so
+            PATHS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/dri /usr/lib/dri NO_DEFAULT_PATH)
+  if(NOT BHADYN_SWRAST_DRI OR NOT EXISTS "${asan_runtime}")
+    message(FATAL_ERROR "BHADYN_SANITIZE with the GUI: the window tests need Mesa's swrast_dri.so "
+                        "(libgl1-mesa-dri) and the ASan runtime (${asan_runtime}); or configure "
+                        "with -DBHADYN_BUILD_GUI=OFF")
+  endif()
+  string(APPEND xvfb_run " env LD_PRELOAD=${asan_runtime}:${BHADYN_SWRAST_DRI}")
+endif()
 set(png_check_exe $<TARGET_FILE:png_check>)
 add_test(NAME gui.headless.session COMMAND bash -c
          "rm -f ${gui_out}/session_headless.png && ${bhadyn_exe} gui --headless --size 1280x800 --script ${gui_out}/session_headless.txt && ${png_check_exe} ${gui_out}/session_headless.png 1280 800")
 add_test(NAME gui.window.xvfb_session COMMAND bash -c
-         "rm -f ${gui_out}/session_window.png && unset WAYLAND_DISPLAY && xvfb-run -a -s '-screen 0 1600x1000x24' ${bhadyn_exe} gui --size 1280x800 --script ${gui_out}/session_window.txt && ${png_check_exe} ${gui_out}/session_window.png 1280 800")
+         "rm -f ${gui_out}/session_window.png && ${xvfb_run} ${bhadyn_exe} gui --size 1280x800 --script ${gui_out}/session_window.txt && ${png_check_exe} ${gui_out}/session_window.png 1280 800")
 add_test(NAME gui.no_display COMMAND bash -c
          "env -u DISPLAY -u WAYLAND_DISPLAY ${bhadyn_exe} gui ${gui_case} 2>&1; test $? -eq 1")
 set_tests_properties(gui.no_display PROPERTIES PASS_REGULAR_EXPRESSION "no display.*--headless --script")
@@ -74,7 +93,7 @@ set(cs_png_checks "series:0:300 series:1:30 band:2000")
 add_test(NAME gui.headless.critical_speeds COMMAND bash -c
          "rm -f ${gui_out}/critical_speeds_headless.png ${gui_out}/critical_speeds_headless.tsv && ${bhadyn_exe} critical-speeds ${example_case} --json ${cs_json} > /dev/null && ${bhadyn_exe} gui --headless --size 1280x800 --script ${gui_out}/critical_speeds_headless.txt && ${table_check_exe} ${gui_out}/critical_speeds_headless.tsv ${cs_json} && ${png_check_exe} ${gui_out}/critical_speeds_headless.png 1280 800 ${cs_png_checks}")
 add_test(NAME gui.window.xvfb_critical_speeds COMMAND bash -c
-         "rm -f ${gui_out}/critical_speeds_window.png ${gui_out}/critical_speeds_window.tsv && ${bhadyn_exe} critical-speeds ${example_case} --json ${cs_json}.w > /dev/null && unset WAYLAND_DISPLAY && xvfb-run -a -s '-screen 0 1600x1000x24' ${bhadyn_exe} gui --size 1280x800 --script ${gui_out}/critical_speeds_window.txt && ${table_check_exe} ${gui_out}/critical_speeds_window.tsv ${cs_json}.w && ${png_check_exe} ${gui_out}/critical_speeds_window.png 1280 800 ${cs_png_checks}")
+         "rm -f ${gui_out}/critical_speeds_window.png ${gui_out}/critical_speeds_window.tsv && ${bhadyn_exe} critical-speeds ${example_case} --json ${cs_json}.w > /dev/null && ${xvfb_run} ${bhadyn_exe} gui --size 1280x800 --script ${gui_out}/critical_speeds_window.txt && ${table_check_exe} ${gui_out}/critical_speeds_window.tsv ${cs_json}.w && ${png_check_exe} ${gui_out}/critical_speeds_window.png 1280 800 ${cs_png_checks}")
 set_tests_properties(gui.headless.critical_speeds gui.window.xvfb_critical_speeds PROPERTIES
                      LABELS gui ENVIRONMENT ${example_env} TIMEOUT 600)
 
@@ -130,13 +149,30 @@ foreach(plot resonance-curve dynamic-bending-moment forced-map)
   set_tests_properties(gui.render.example.${plot} PROPERTIES LABELS gui ENVIRONMENT ${example_env}
                        TIMEOUT 600)
 endforeach()
+# The forced map is over 10 min under the sanitizers; there the map builder and its plot are run
+# by ForcedPlots.MapCellsAreTheMapResult and ForcedCli.ForcedMapJson on coarser grids.
+set_property(TEST gui.render.example.forced-map APPEND PROPERTY LABELS slow)
 add_test(NAME gui.render.rpm_other_plot COMMAND bash -c
          "${bhadyn_exe} render bha ${motor_case} -o ${gui_out}/x.png --rpm 100 2>&1; test $? -eq 2")
 set_tests_properties(gui.render.rpm_other_plot PROPERTIES LABELS gui ENVIRONMENT ${example_env}
                      PASS_REGULAR_EXPRESSION "--rpm: only for the dynamic-bending-moment plot")
-# The gallery: every plot on the example in one window.
-file(WRITE ${gui_out}/gallery.txt "open ${example_case}\ntab \"Gallery\"\nclick \"Build gallery\"\nwait\nexpect \"Gallery: \"\nexpect \"render bending-moment\"\nexpect-not \"failed\"\nscreenshot ${gui_out}/gallery.png\n")
-add_test(NAME gui.headless.gallery COMMAND bash -c
-         "rm -f ${gui_out}/gallery.png && ${bhadyn_exe} gui --headless --size 1280x900 --script ${gui_out}/gallery.txt && ${png_check_exe} ${gui_out}/gallery.png 1280 900")
-set_tests_properties(gui.headless.gallery PROPERTIES LABELS gui ENVIRONMENT ${example_env}
-                     TIMEOUT 600)
+# The gallery: every plot in one window, on the example (label slow: about 35 s here, over 10 min
+# under the sanitizers, most of it the forced map of 21 statics solves) and on the 4-component
+# CLI case (the same GUI code in a few seconds, also under the sanitizers).
+foreach(gallery example small_case)
+  if(gallery STREQUAL "example")
+    set(gallery_name gui.headless.gallery)
+    set(gallery_case ${example_case})
+    set(gallery_labels "gui;slow")
+  else()
+    set(gallery_name gui.headless.gallery_small_case)
+    set(gallery_case ${gui_case})
+    set(gallery_labels gui)
+  endif()
+  set(gallery_png ${gui_out}/gallery_${gallery}.png)
+  file(WRITE ${gui_out}/gallery_${gallery}.txt "open ${gallery_case}\ntab \"Gallery\"\nclick \"Build gallery\"\nwait\nexpect \"Gallery: \"\nexpect \"render bending-moment\"\nexpect-not \"failed\"\nscreenshot ${gallery_png}\n")
+  add_test(NAME ${gallery_name} COMMAND bash -c
+           "rm -f ${gallery_png} && ${bhadyn_exe} gui --headless --size 1280x900 --script ${gui_out}/gallery_${gallery}.txt && ${png_check_exe} ${gallery_png} 1280 900")
+  set_tests_properties(${gallery_name} PROPERTIES LABELS "${gallery_labels}"
+                       ENVIRONMENT ${example_env} TIMEOUT 600)
+endforeach()
