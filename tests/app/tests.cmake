@@ -48,7 +48,7 @@ add_test(NAME cli.lateral_map.forced_equals_forced_map
                  "-DARGS=--rpm|20:180:20|--wob|40:160:40|--threshold|40000"
                  -DOUT=${CMAKE_CURRENT_BINARY_DIR}/forced_map_cli
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/app/compare_forced_map.cmake)
-# Label slow: 20 s here, 200 s under the sanitizers (8 statics solves); there both commands are
+# Label slow: 15 s here, 200 s under the sanitizers (8 statics solves); there both commands are
 # run by cli.lateral_map.forced_text / forced_csv and ForcedCli.ForcedMapJson.
 set_tests_properties(cli.lateral_map.forced_equals_forced_map PROPERTIES LABELS "cli;slow"
                      TIMEOUT 300 ENVIRONMENT BHADYN_TOOL_LIBRARY=${PROJECT_SOURCE_DIR}/tool_library)

@@ -156,9 +156,9 @@ add_test(NAME gui.render.rpm_other_plot COMMAND bash -c
          "${bhadyn_exe} render bha ${motor_case} -o ${gui_out}/x.png --rpm 100 2>&1; test $? -eq 2")
 set_tests_properties(gui.render.rpm_other_plot PROPERTIES LABELS gui ENVIRONMENT ${example_env}
                      PASS_REGULAR_EXPRESSION "--rpm: only for the dynamic-bending-moment plot")
-# The gallery: every plot in one window, on the example (label slow: about 35 s here, over 10 min
-# under the sanitizers, most of it the forced map of 21 statics solves) and on the 4-component
-# CLI case (the same GUI code in a few seconds, also under the sanitizers).
+# The gallery: every plot in one window, on the example (label slow: about a minute here, over
+# 10 min under the sanitizers, most of it the forced map of 21 statics solves) and on the
+# 4-component CLI case (the same GUI code in a few seconds, also under the sanitizers).
 foreach(gallery example small_case)
   if(gallery STREQUAL "example")
     set(gallery_name gui.headless.gallery)
