@@ -30,6 +30,30 @@ double average(double l_body, double v_body, double l_tj, double v_tj) {
   return (l_body * v_body + l_tj * v_tj) / (l_body + l_tj);
 }
 
+// One rod segment per section, with the section's stiffness and inertia of one motion (axial:
+// EA and mass per length; torsional: GJ and polar inertia per length).
+RodModel rod_segments(const std::vector<NatfreqSection>& sections,
+                      double NatfreqSection::*stiffness, double NatfreqSection::*inertia) {
+  RodModel rod;
+  for (const NatfreqSection& s : sections) {
+    rod.segments.push_back({s.name, s.component_index, s.top - s.bottom, s.*stiffness, s.*inertia});
+  }
+  return rod;
+}
+
+double rod_top(const std::vector<NatfreqSection>& sections) {
+  return sections.empty() ? 0.0 : sections.back().top;
+}
+
+// The bit end: fixed, free, or free with a point spring at the bit (a spring of zero stiffness
+// is a free end; the axial spring is checked to be > 0 when it is asked for).
+void set_bit_end(RodModel& rod, model::NatfreqBitCondition bit, double spring_stiffness) {
+  rod.bit = bit == model::NatfreqBitCondition::kFixed ? RodEnd::kFixed : RodEnd::kFree;
+  if (bit == model::NatfreqBitCondition::kSpring && spring_stiffness > 0.0) {
+    rod.points.push_back({0.0, 0.0, spring_stiffness});
+  }
+}
+
 }  // namespace
 
 NatfreqOptions NatfreqOptions::from(const model::Study& study) {
@@ -120,27 +144,12 @@ std::vector<NatfreqSection> natfreq_sections(const model::Study& study,
 
 RodModel axial_rod_model(const std::vector<NatfreqSection>& sections,
                          const NatfreqOptions& options) {
-  RodModel rod;
-  for (const NatfreqSection& s : sections) {
-    rod.segments.push_back(
-        {s.name, s.component_index, s.top - s.bottom, s.axial_stiffness, s.axial_mass});
-  }
-  const double length = sections.empty() ? 0.0 : sections.back().top;
-  switch (options.bit) {
-    case model::NatfreqBitCondition::kFree:
-      rod.bit = RodEnd::kFree;
-      break;
-    case model::NatfreqBitCondition::kFixed:
-      rod.bit = RodEnd::kFixed;
-      break;
-    case model::NatfreqBitCondition::kSpring:
-      rod.bit = RodEnd::kFree;
-      rod.points.push_back({0.0, 0.0, options.bit_axial_stiffness});
-      break;
-  }
+  RodModel rod =
+      rod_segments(sections, &NatfreqSection::axial_stiffness, &NatfreqSection::axial_mass);
+  set_bit_end(rod, options.bit, options.bit_axial_stiffness);
   if (options.surface == model::SurfaceCondition::kHook) {
     rod.top = RodEnd::kFree;
-    rod.points.push_back({length, options.hook_mass, options.hook_stiffness});
+    rod.points.push_back({rod_top(sections), options.hook_mass, options.hook_stiffness});
   } else {
     rod.top = RodEnd::kFixed;
   }
@@ -152,29 +161,13 @@ RodModel axial_rod_model(const std::vector<NatfreqSection>& sections,
 
 RodModel torsional_rod_model(const std::vector<NatfreqSection>& sections,
                              const NatfreqOptions& options) {
-  RodModel rod;
-  for (const NatfreqSection& s : sections) {
-    rod.segments.push_back(
-        {s.name, s.component_index, s.top - s.bottom, s.torsional_stiffness, s.polar_inertia});
-  }
-  const double length = sections.empty() ? 0.0 : sections.back().top;
-  switch (options.bit) {
-    case model::NatfreqBitCondition::kFree:
-      rod.bit = RodEnd::kFree;
-      break;
-    case model::NatfreqBitCondition::kFixed:
-      rod.bit = RodEnd::kFixed;
-      break;
-    case model::NatfreqBitCondition::kSpring:
-      rod.bit = RodEnd::kFree;
-      if (options.bit_torsional_stiffness > 0.0) {
-        rod.points.push_back({0.0, 0.0, options.bit_torsional_stiffness});
-      }
-      break;
-  }
+  RodModel rod =
+      rod_segments(sections, &NatfreqSection::torsional_stiffness, &NatfreqSection::polar_inertia);
+  set_bit_end(rod, options.bit, options.bit_torsional_stiffness);
   if (options.surface == model::SurfaceCondition::kHook && options.top_drive_stiffness > 0.0) {
     rod.top = RodEnd::kFree;
-    rod.points.push_back({length, options.top_drive_inertia, options.top_drive_stiffness});
+    rod.points.push_back(
+        {rod_top(sections), options.top_drive_inertia, options.top_drive_stiffness});
   } else {
     rod.top = RodEnd::kFixed;  // rotary table or top drive rigid in twist
   }

@@ -98,7 +98,7 @@ AnalysisOutput build_gallery(const model::Study& study, units::UnitSystem system
   int failed = 0;
   for (std::size_t i = 0; i < catalog.size(); ++i) {
     const render::PlotEntry& e = catalog[i];
-    if (p.cancelled()) break;
+    p.throw_if_cancelled();
     p.set(static_cast<double>(i) / static_cast<double>(catalog.size()), e.name);
     if (!e.unavailable.empty()) {
       out.details.push_back(e.name + ": needs " + e.unavailable);
@@ -178,6 +178,8 @@ bool AnalysisRunner::start(const AnalysisEntry& entry, const model::Study& study
                          AnalysisOutput out;
                          try {
                            out = fn(study, system, *progress);
+                         } catch (const AnalysisCancelled&) {
+                           out.cancelled = true;
                          } catch (const InputError& e) {
                            out.report.status = SolveStatus::kInvalidModel;
                            out.report.message = title + ": " + e.what();
@@ -185,6 +187,7 @@ bool AnalysisRunner::start(const AnalysisEntry& entry, const model::Study& study
                            out.report.status = SolveStatus::kInvalidModel;
                            out.report.message = title + " failed: " + e.what();
                          }
+                         if (progress->cancelled()) out.cancelled = true;
                          if (out.id.empty()) out.id = id;
                          if (out.title.empty()) out.title = title;
                          return out;

@@ -84,6 +84,10 @@ bool App::run_analysis(const std::string& id) {
 void App::end_frame(bool editing) {
   undo.observe(study, editing);
   if (std::optional<AnalysisOutput> out = runner.take_result()) {
+    if (out->cancelled) {
+      set_status(out->title + ": cancelled (the previous result is kept)");
+      return;
+    }
     set_status(out->report.message.empty() ? out->title + ": done" : out->report.message,
                !out->report.ok());
     if (out->id == "gallery") {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <string>
 
 #include "bhadyn/gui/plot_view.hpp"
 #include "bhadyn/gui/result_table.hpp"
@@ -75,8 +76,10 @@ void draw_analysis_panel(App& app) {
 
   if (busy) {
     char overlay[160];
+    const std::string stage =
+        app.runner.cancelling() ? "cancelling (after the current step)" : app.runner.stage();
     std::snprintf(overlay, sizeof overlay, "%s: %s", app.runner.running_label().c_str(),
-                  app.runner.stage().c_str());
+                  stage.c_str());
     record_text(overlay);
     ImGui::ProgressBar(static_cast<float>(app.runner.progress()), ImVec2(-FLT_MIN, 0.0f), overlay);
     if (button("Cancel")) app.runner.cancel();

@@ -91,7 +91,8 @@ std::string ForcedMap::summary() const {
   return os.str();
 }
 
-ForcedMap analyse_forced_map(const model::Study& study, const ForcedMapOptions& options) {
+ForcedMap analyse_forced_map(const model::Study& study, const ForcedMapOptions& options,
+                             const ForcedMapProgress& progress) {
   options.validate();
   const auto t0 = std::chrono::steady_clock::now();
   ForcedMap map;
@@ -105,6 +106,7 @@ ForcedMap analyse_forced_map(const model::Study& study, const ForcedMapOptions& 
   std::optional<StaticsResult> shared_statics;
   int failed = 0;
   for (int r = 0; r < rows.points(); ++r) {
+    if (progress) progress(r, rows.points());
     ForcedMapRow row;
     row.value = rows.at(r);
     ForcedOptions fo = options.forced;
@@ -159,6 +161,7 @@ ForcedMap analyse_forced_map(const model::Study& study, const ForcedMapOptions& 
   }
   map.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   map.report.elapsed_seconds = map.seconds;
+  if (progress) progress(rows.points(), rows.points());
   return map;
 }
 

@@ -3,28 +3,12 @@
 
 #include "bhadyn/model/study.hpp"
 #include "bhadyn/model/units.hpp"
+#include "support/reference_components.hpp"
 
 namespace bhadyn::basic::testing {
 
-inline model::Component collar_8in(double length) {
-  model::Component c;
-  c.name = "8 in collar";
-  c.type = model::ComponentType::kDrillCollar;
-  c.od = 0.2032;
-  c.id = 0.071438;
-  c.length = length;
-  return c;
-}
-
-inline model::Component pipe_5in(double length) {
-  model::Component c;
-  c.name = "5 in DP";
-  c.type = model::ComponentType::kDrillPipe;
-  c.od = 0.1270;
-  c.id = 0.10861;
-  c.length = length;
-  return c;
-}
+using test_support::collar_8in;
+using test_support::pipe_5in;
 
 // A straight hole at a constant inclination, bit at 3000 m MD, one hole section, mud 1200.
 inline model::Study straight_study(double inclination_deg, double hole_diameter) {

@@ -8,33 +8,15 @@
 #include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 #include <string>
 #include <vector>
 
+#include "tsv_table.hpp"
+
+using bhadyn::test_support::header_column;
+using bhadyn::test_support::read_tsv;
+
 namespace {
-
-std::vector<std::vector<std::string>> read_tsv(const char* path) {
-  std::ifstream in(path);
-  std::vector<std::vector<std::string>> rows;
-  std::string line;
-  while (std::getline(in, line)) {
-    std::vector<std::string> cells;
-    std::stringstream ss(line);
-    std::string cell;
-    while (std::getline(ss, cell, '\t'))
-      cells.push_back(cell);
-    rows.push_back(cells);
-  }
-  return rows;
-}
-
-int column_starting(const std::vector<std::string>& header, const std::string& prefix) {
-  for (std::size_t i = 0; i < header.size(); ++i) {
-    if (header[i].rfind(prefix, 0) == 0) return static_cast<int>(i);
-  }
-  return -1;
-}
 
 // Half a unit of the last digit of a number as shown ("132712", "153.00", "1.2e+05").
 double half_ulp(const std::string& s) {
@@ -61,8 +43,8 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "cannot read %s or %s\n", argv[1], argv[2]);
     return 1;
   }
-  const int c_rpm = column_starting(rows[0], "String speed [rpm]");
-  const int c_m = column_starting(rows[0], "Max dyn. bending moment [");
+  const int c_rpm = header_column(rows[0], "String speed [rpm]", true);
+  const int c_m = header_column(rows[0], "Max dyn. bending moment [", true);
   if (c_rpm < 0 || c_m < 0) {
     std::fprintf(stderr, "%s: missing columns in the header\n", argv[1]);
     return 1;

@@ -2,7 +2,11 @@
 // services (no file), checked by what is on screen and in the pixels.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
 
 #include "bhadyn/gui/driver.hpp"
 #include "bhadyn/gui/main_window.hpp"
@@ -131,6 +135,61 @@ TEST(GuiSession, RegisteredAnalysisRunsInTheBackgroundAndErrorsAreShown) {
   ASSERT_TRUE(run(app, d, "wait\nexpect \"analysis.modal.mode_count: must be > 0\"\n").ok);
   EXPECT_TRUE(app.status_is_error());
   EXPECT_FALSE(app.result->report.ok());
+}
+
+TEST(GuiSession, CancelStopsAnAnalysisBetweenStepsAndKeepsThePreviousResult) {
+  register_analysis(
+      {"test-quick", "Quick", "test", [](const model::Study&, units::UnitSystem, Progress&) {
+         AnalysisOutput out;
+         out.details = {"the first result"};
+         out.report.message = "Quick: done";
+         return out;
+       }});
+  // Steps of 1 ms for up to 20 s, unless cancelled between them.
+  register_analysis(
+      {"test-steps", "Steps", "test", [](const model::Study&, units::UnitSystem, Progress& p) {
+         for (int i = 0; i < 20000; ++i) {
+           p.throw_if_cancelled();
+           p.set(i / 20000.0, "step " + std::to_string(i));
+           std::this_thread::sleep_for(std::chrono::milliseconds(1));
+         }
+         AnalysisOutput out;
+         out.details = {"all steps done"};
+         return out;
+       }});
+  // Ignores Cancel and finishes: its output is discarded all the same.
+  register_analysis({"test-uninterruptible", "Uninterruptible", "test",
+                     [](const model::Study&, units::UnitSystem, Progress&) {
+                       std::this_thread::sleep_for(std::chrono::milliseconds(200));
+                       AnalysisOutput out;
+                       out.details = {"should not be shown"};
+                       return out;
+                     }});
+  App app(memory_services(nullptr));
+  HeadlessDriver d(800, 600, {});
+  ASSERT_TRUE(run(app, d, "open motor.json\n").ok);
+  ASSERT_TRUE(app.run_analysis("test-quick"));
+  const ScriptResult first = run(app, d, "tab \"Analysis\"\nwait\nexpect \"the first result\"\n");
+  ASSERT_TRUE(first.ok) << first.message;
+
+  const auto t0 = std::chrono::steady_clock::now();
+  ASSERT_TRUE(app.run_analysis("test-steps"));
+  const ScriptResult r = run(app, d,
+                             "expect \"Steps: step\"\nclick \"Cancel\"\nwait\n"
+                             "expect \"Steps: cancelled (the previous result is kept)\"\n"
+                             "expect \"the first result\"\nexpect-not \"all steps done\"\n");
+  EXPECT_TRUE(r.ok) << r.message;
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 10.0);
+  EXPECT_FALSE(app.status_is_error());
+  ASSERT_TRUE(app.result.has_value());
+  EXPECT_EQ(app.result->details, std::vector<std::string>{"the first result"});
+
+  ASSERT_TRUE(app.run_analysis("test-uninterruptible"));
+  app.runner.cancel();
+  EXPECT_TRUE(app.runner.cancelling());
+  const ScriptResult last = run(app, d, "wait\nexpect \"Uninterruptible: cancelled\"\n");
+  ASSERT_TRUE(last.ok) << last.message;
+  EXPECT_EQ(app.result->details, std::vector<std::string>{"the first result"});
 }
 
 TEST(GuiSession, UnitsSwitchAndSaveGoThroughTheServices) {

@@ -7,33 +7,15 @@
 #include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 #include <string>
 #include <vector>
 
+#include "tsv_table.hpp"
+
+using bhadyn::test_support::header_column;
+using bhadyn::test_support::read_tsv;
+
 namespace {
-
-std::vector<std::vector<std::string>> read_tsv(const char* path) {
-  std::ifstream in(path);
-  std::vector<std::vector<std::string>> rows;
-  std::string line;
-  while (std::getline(in, line)) {
-    std::vector<std::string> cells;
-    std::stringstream ss(line);
-    std::string cell;
-    while (std::getline(ss, cell, '\t'))
-      cells.push_back(cell);
-    rows.push_back(cells);
-  }
-  return rows;
-}
-
-int column(const std::vector<std::string>& header, const std::string& title) {
-  for (std::size_t i = 0; i < header.size(); ++i) {
-    if (header[i] == title) return static_cast<int>(i);
-  }
-  return -1;
-}
 
 // Half a unit of the 4th significant digit of v.
 double rounding(double v) {
@@ -56,11 +38,11 @@ int main(int argc, char** argv) {
     return 1;
   }
   const auto& cs = json["critical_speeds"];
-  const int c_rpm = column(rows[0], "Critical [rpm]");
-  const int c_lo = column(rows[0], "Band low [rpm]");
-  const int c_hi = column(rows[0], "Band high [rpm]");
-  const int c_mode = column(rows[0], "Mode");
-  const int c_hz = column(rows[0], "Frequency [Hz]");
+  const int c_rpm = header_column(rows[0], "Critical [rpm]");
+  const int c_lo = header_column(rows[0], "Band low [rpm]");
+  const int c_hi = header_column(rows[0], "Band high [rpm]");
+  const int c_mode = header_column(rows[0], "Mode");
+  const int c_hz = header_column(rows[0], "Frequency [Hz]");
   if (c_rpm < 0 || c_lo < 0 || c_hi < 0 || c_mode < 0 || c_hz < 0) {
     std::fprintf(stderr, "%s: missing columns in the header\n", argv[1]);
     return 1;

@@ -7,33 +7,15 @@
 
 #include "bhadyn/model/study.hpp"
 #include "bhadyn/model/units.hpp"
+#include "support/reference_components.hpp"
 
 namespace bhadyn::pro::testing {
 
 using units::kDegree;
 using units::kInch;
 
-// 8 in x 2-13/16 in collar, body only.
-inline model::Component collar_8in(double length) {
-  model::Component c;
-  c.name = "8 in collar";
-  c.type = model::ComponentType::kDrillCollar;
-  c.od = 0.2032;
-  c.id = 0.071438;
-  c.length = length;
-  return c;
-}
-
-// 5 in 19.5 lb/ft drill pipe body (no tool joints).
-inline model::Component pipe_5in(double length) {
-  model::Component c;
-  c.name = "5 in DP";
-  c.type = model::ComponentType::kDrillPipe;
-  c.od = 0.1270;
-  c.id = 0.10861;
-  c.length = length;
-  return c;
-}
+using test_support::collar_8in;
+using test_support::pipe_5in;
 
 inline model::SurveyStation station(double md, double inc_deg, double azi_deg) {
   return {md, inc_deg * kDegree, azi_deg * kDegree};

@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <utility>
+#include <vector>
 
 #include "bhadyn/io/case_file.hpp"
 #include "bhadyn/render/forced_plots.hpp"
@@ -177,7 +179,8 @@ class ForcedPlots : public ::testing::Test {
     mo.forced.rpm = model::Range{60.0 * units::kRpm, 180.0 * units::kRpm, 4};
     mo.wob = model::Range{60.0 * units::kKilonewton, 120.0 * units::kKilonewton, 1};
     mo.moment_threshold = 60000.0;
-    map_ = new pro::ForcedMap(pro::analyse_forced_map(*study_, mo));
+    map_ = new pro::ForcedMap(pro::analyse_forced_map(
+        *study_, mo, [](int row, int rows) { map_progress_.emplace_back(row, rows); }));
   }
   static void TearDownTestSuite() {
     delete map_;
@@ -187,10 +190,12 @@ class ForcedPlots : public ::testing::Test {
   static model::Study* study_;
   static pro::ForcedResult* result_;
   static pro::ForcedMap* map_;
+  static std::vector<std::pair<int, int>> map_progress_;  // (row, rows) as reported
 };
 model::Study* ForcedPlots::study_ = nullptr;
 pro::ForcedResult* ForcedPlots::result_ = nullptr;
 pro::ForcedMap* ForcedPlots::map_ = nullptr;
+std::vector<std::pair<int, int>> ForcedPlots::map_progress_;
 
 TEST_F(ForcedPlots, ResonanceCurveIsTheSweepWithCriticalSpeedsAndThreshold) {
   const pro::ForcedResult& r = *result_;
@@ -268,6 +273,9 @@ TEST_F(ForcedPlots, MapCellsAreTheMapResult) {
   ASSERT_TRUE(m.report.ok()) << m.report.message;
   ASSERT_EQ(m.rows.size(), 2u);
   ASSERT_EQ(m.string_speed.size(), 5u);
+  // The progress hook saw each row before it was solved, then the end.
+  const std::vector<std::pair<int, int>> progress = {{0, 2}, {1, 2}, {2, 2}};
+  EXPECT_EQ(map_progress_, progress);
   const PlotSpec spec = forced_map_plot(*study_, m, units::UnitSystem::kSi);
   ASSERT_TRUE(spec.heat_map.has_value());
   const HeatMap& h = *spec.heat_map;

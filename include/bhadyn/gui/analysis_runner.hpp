@@ -7,6 +7,7 @@
 // is one register_analysis() call mapping its Result to the render:: plot builders.
 
 #include <atomic>
+#include <exception>
 #include <functional>
 #include <future>
 #include <mutex>
@@ -46,6 +47,13 @@ struct AnalysisOutput {
   std::vector<std::string> plot_captions;  // optional, one per plot (the gallery's plot names)
   std::string full_report;            // the text the CLI command prints, in the run's display units
   std::optional<PickedPlots> picked;  // shown under the plots
+  // Cancel was pressed while it ran: the GUI discards the output and keeps the previous result.
+  bool cancelled = false;
+};
+
+// Thrown by Progress::throw_if_cancelled to leave an analysis between two of its steps.
+struct AnalysisCancelled : std::exception {
+  const char* what() const noexcept override { return "cancelled"; }
 };
 
 // Shared between the GUI thread and the worker.
@@ -56,6 +64,12 @@ class Progress {
   std::string stage() const;
   bool cancelled() const { return cancel_.load(); }
   void cancel() { cancel_.store(true); }
+  // For long analyses, between steps (a row of a map, a plot of the gallery): stops the analysis
+  // as soon as Cancel is pressed. An analysis that never calls it runs to its end, and its
+  // output is discarded all the same.
+  void throw_if_cancelled() const {
+    if (cancelled()) throw AnalysisCancelled();
+  }
 
  private:
   std::atomic<double> fraction_{0.0};
@@ -104,6 +118,7 @@ class AnalysisRunner {
   double progress() const { return progress_ ? progress_->fraction() : 0.0; }
   std::string stage() const { return progress_ ? progress_->stage() : ""; }
   void cancel();
+  bool cancelling() const { return busy() && progress_ && progress_->cancelled(); }
   // The finished output, once (never throws: exceptions become a failed report).
   std::optional<AnalysisOutput> take_result();
   // Blocks until the running analysis ends (scripts' `wait`); false on timeout.

@@ -7,6 +7,7 @@
 // Entry point for `bhadyn forced-map CASE` and for `bhadyn lateral-map CASE --forced`:
 // analyse_forced_map(study, ForcedMapOptions::from_study(study)).
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -56,6 +57,12 @@ struct ForcedMap {
   std::string summary() const;
 };
 
-ForcedMap analyse_forced_map(const model::Study& study, const ForcedMapOptions& options);
+// Called with (row, rows) before row `row` is solved and once with (rows, rows) when the map is
+// done. It may throw to abandon the map between rows (the GUI's Cancel): the exception leaves
+// analyse_forced_map and nothing is returned.
+using ForcedMapProgress = std::function<void(int row, int rows)>;
+
+ForcedMap analyse_forced_map(const model::Study& study, const ForcedMapOptions& options,
+                             const ForcedMapProgress& progress = {});
 
 }  // namespace bhadyn::pro
