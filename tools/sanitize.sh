@@ -20,7 +20,8 @@ if command -v ccache >/dev/null; then launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=cc
 # compiler spends 2.4x longer on a test file at -O2 -g (case_file_test.cpp: 88 s vs 37 s), and the
 # build is most of this stage's time (docs/reliability.md, "CI").
 cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DBHADYN_WERROR=ON \
-  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" -DBHADYN_SANITIZE=ON -DBHADYN_BUILD_GUI="${BHADYN_SANITIZE_GUI:-ON}" "${launcher[@]}" >/dev/null
+  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" -DBHADYN_SANITIZE=ON \
+  -DBHADYN_BUILD_GUI="${BHADYN_SANITIZE_GUI:-ON}" "${launcher[@]}" >/dev/null
 cmake --build "$dir" --parallel "$jobs"
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1:check_initialization_order=1:strict_init_order=1"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"

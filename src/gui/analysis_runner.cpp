@@ -179,7 +179,7 @@ bool AnalysisRunner::start(const AnalysisEntry& entry, const model::Study& study
                          try {
                            out = fn(study, system, *progress);
                          } catch (const AnalysisCancelled&) {
-                           out.cancelled = true;
+                           // flagged below, like a run that finished after Cancel
                          } catch (const InputError& e) {
                            out.report.status = SolveStatus::kInvalidModel;
                            out.report.message = title + ": " + e.what();

@@ -61,11 +61,8 @@ AnalysisOutput run_forced_map(const model::Study& study, UnitSystem u, Progress&
   const pro::ForcedMap m = pro::analyse_forced_map(
       study, pro::ForcedMapOptions::from_study(study), [&p](int row, int rows) {
         p.throw_if_cancelled();
-        if (row < rows) {
-          p.set(0.05 + 0.85 * row / rows, "row " + std::to_string(row + 1) + " of " +
-                                              std::to_string(rows) +
-                                              ": static state and rpm sweep");
-        }
+        p.set(0.05 + 0.85 * row / rows, "row " + std::to_string(row + 1) + " of " +
+                                            std::to_string(rows) + ": static state and rpm sweep");
       });
   p.set(0.9, "tables and plots");
   out.full_report = report::forced_map_text(m, u);

@@ -161,7 +161,6 @@ ForcedMap analyse_forced_map(const model::Study& study, const ForcedMapOptions& 
   }
   map.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   map.report.elapsed_seconds = map.seconds;
-  if (progress) progress(rows.points(), rows.points());
   return map;
 }
 

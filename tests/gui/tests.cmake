@@ -159,20 +159,13 @@ set_tests_properties(gui.render.rpm_other_plot PROPERTIES LABELS gui ENVIRONMENT
 # The gallery: every plot in one window, on the example (label slow: about a minute here, over
 # 10 min under the sanitizers, most of it the forced map of 21 statics solves) and on the
 # 4-component CLI case (the same GUI code in a few seconds, also under the sanitizers).
-foreach(gallery example small_case)
-  if(gallery STREQUAL "example")
-    set(gallery_name gui.headless.gallery)
-    set(gallery_case ${example_case})
-    set(gallery_labels "gui;slow")
-  else()
-    set(gallery_name gui.headless.gallery_small_case)
-    set(gallery_case ${gui_case})
-    set(gallery_labels gui)
-  endif()
-  set(gallery_png ${gui_out}/gallery_${gallery}.png)
-  file(WRITE ${gui_out}/gallery_${gallery}.txt "open ${gallery_case}\ntab \"Gallery\"\nclick \"Build gallery\"\nwait\nexpect \"Gallery: \"\nexpect \"render bending-moment\"\nexpect-not \"failed\"\nscreenshot ${gallery_png}\n")
-  add_test(NAME ${gallery_name} COMMAND bash -c
-           "rm -f ${gallery_png} && ${bhadyn_exe} gui --headless --size 1280x900 --script ${gui_out}/gallery_${gallery}.txt && ${png_check_exe} ${gallery_png} 1280 900")
-  set_tests_properties(${gallery_name} PROPERTIES LABELS "${gallery_labels}"
-                       ENVIRONMENT ${example_env} TIMEOUT 600)
-endforeach()
+function(bhadyn_gallery_test name tag case labels)
+  set(png ${gui_out}/gallery_${tag}.png)
+  file(WRITE ${gui_out}/gallery_${tag}.txt "open ${case}\ntab \"Gallery\"\nclick \"Build gallery\"\nwait\nexpect \"Gallery: \"\nexpect \"render bending-moment\"\nexpect-not \"failed\"\nscreenshot ${png}\n")
+  add_test(NAME ${name} COMMAND bash -c
+           "rm -f ${png} && ${bhadyn_exe} gui --headless --size 1280x900 --script ${gui_out}/gallery_${tag}.txt && ${png_check_exe} ${png} 1280 900")
+  set_tests_properties(${name} PROPERTIES LABELS "${labels}" ENVIRONMENT ${example_env}
+                       TIMEOUT 600)
+endfunction()
+bhadyn_gallery_test(gui.headless.gallery example ${example_case} "gui;slow")
+bhadyn_gallery_test(gui.headless.gallery_small_case small_case ${gui_case} gui)

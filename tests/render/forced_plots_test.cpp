@@ -273,8 +273,8 @@ TEST_F(ForcedPlots, MapCellsAreTheMapResult) {
   ASSERT_TRUE(m.report.ok()) << m.report.message;
   ASSERT_EQ(m.rows.size(), 2u);
   ASSERT_EQ(m.string_speed.size(), 5u);
-  // The progress hook saw each row before it was solved, then the end.
-  const std::vector<std::pair<int, int>> progress = {{0, 2}, {1, 2}, {2, 2}};
+  // The progress hook saw each row before it was solved.
+  const std::vector<std::pair<int, int>> progress = {{0, 2}, {1, 2}};
   EXPECT_EQ(map_progress_, progress);
   const PlotSpec spec = forced_map_plot(*study_, m, units::UnitSystem::kSi);
   ASSERT_TRUE(spec.heat_map.has_value());

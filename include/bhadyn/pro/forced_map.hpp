@@ -57,8 +57,7 @@ struct ForcedMap {
   std::string summary() const;
 };
 
-// Called with (row, rows) before row `row` is solved and once with (rows, rows) when the map is
-// done. It may throw to abandon the map between rows (the GUI's Cancel): the exception leaves
+// Called with (row, rows) before row `row` of `rows` is solved. It may throw to abandon the map between rows (the GUI's Cancel): the exception leaves
 // analyse_forced_map and nothing is returned.
 using ForcedMapProgress = std::function<void(int row, int rows)>;
 
