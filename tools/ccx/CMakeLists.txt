@@ -19,14 +19,14 @@ if(BHADYN_BUILD_TESTS)
   bhadyn_ccx_test(rotary_bha
     ARGS ${PROJECT_SOURCE_DIR}/tests/basic/data/rotary_bha_120m.json --modes 40 --show-modes
          --tolerance-lateral 0.0007 --tolerance-torsional 0.0002 --tolerance-axial 0.0001
-    EXPECT "^lateral: 38 modes, worst .* PASS$" "^torsional: 1 modes, worst .* PASS$"
+    EXPECT "^mode kinds: 40 CalculiX modes, 0 mixed" "^lateral: 38 modes, worst .* PASS$" "^torsional: 1 modes, worst .* PASS$"
            "^axial: 1 modes, worst .* PASS$")
   # Straight-hole model of the rotary pendulum example (vertical, 30 klbf): 30 CalculiX modes =
   # 28 lateral (0.089 %), the torsional 12.10 Hz mode (0.028 %), the axial 19.77 Hz (0.001 %).
   bhadyn_ccx_test(rotary_example
     ARGS ${PROJECT_SOURCE_DIR}/examples/rotary-pendulum-12in.json --modes 30 --show-modes
          --tolerance-lateral 0.0013 --tolerance-torsional 0.0004 --tolerance-axial 0.0001
-    EXPECT "^lateral: 28 modes, worst .* PASS$" "^torsional: 1 modes, worst .* PASS$"
+    EXPECT "^mode kinds: 30 CalculiX modes, 0 mixed" "^lateral: 28 modes, worst .* PASS$" "^torsional: 1 modes, worst .* PASS$"
            "^axial: 1 modes, worst .* PASS$" "torsional +1 +12\\.10[0-9]+ +12\\.09[0-9]+")
   # 3D chain (pro statics + modal about the static state), 30 deg straight hole, pinned bit and
   # three stabilizers at gauge, penalty raised to 1e11 N/m: deflection 0.054 %, moment 0.128 %
@@ -35,6 +35,6 @@ if(BHADYN_BUILD_TESTS)
     ARGS ${CMAKE_CURRENT_SOURCE_DIR}/cases/inclined_bha_30deg.json --chain3d --modes 20
          --contact-stiffness 1e11 --show-modes --static-tolerance 0.002
          --tolerance-lateral 0.0025 --tolerance-torsional 0.0007 --tolerance-axial 0.0001
-    EXPECT "^statics: deflection worst .* PASS$" "^lateral: 18 modes, worst .* PASS$"
+    EXPECT "^mode kinds: 20 CalculiX modes, 0 mixed" "^statics: deflection worst .* PASS$" "^lateral: 18 modes, worst .* PASS$"
            "^torsional: 1 modes, worst .* PASS$" "^axial: 1 modes, worst .* PASS$")
 endif()

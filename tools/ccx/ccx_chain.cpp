@@ -186,6 +186,7 @@ int chain_cross_check(model::Study study, const ChainCheckOptions& options, std:
       << " kN, contact stiffness "
       << (options.contact_stiffness > 0.0 ? penalty.str() : std::string("the case's")) << "\n";
   if (options.show_modes) print_ccx_modes(run, out);
+  const bool kinds_ok = check_ccx_kinds(run, out);
   const bool statics_ok = compare_statics(s, run.results, pins, options.static_tolerance, out);
   const std::vector<KindComparison> c =
       compare_by_kind(classified(r), classified(run), options.frequency);
@@ -201,7 +202,7 @@ int chain_cross_check(model::Study study, const ChainCheckOptions& options, std:
   }
   out << "time: bhadyn statics + modal " << std::setprecision(3) << 1e3 * t_bhadyn << " ms, ccx "
       << 1e3 * run.seconds << " ms\n";
-  return statics_ok && modal_ok ? 0 : 1;
+  return kinds_ok && statics_ok && modal_ok ? 0 : 1;
 }
 
 }  // namespace bhadyn::tools

@@ -80,6 +80,7 @@ int straight_hole_check(model::Study study, const tools::ChainCheckOptions& o) {
             << model.mesh.element_count() << " elements, " << model.lateral_supports.size()
             << " lateral supports, WOB " << model.wob / 1e3 << " kN\n";
   if (o.show_modes) tools::print_ccx_modes(run, std::cout);
+  const bool kinds_ok = tools::check_ccx_kinds(run, std::cout);
   std::vector<tools::ClassifiedFrequency> ours, theirs;
   for (const basic::Mode& m : r.modes)
     ours.push_back({kind_of(m.kind), m.frequency_hz});
@@ -90,7 +91,7 @@ int straight_hole_check(model::Study study, const tools::ChainCheckOptions& o) {
       tools::print_comparison(tools::compare_by_kind(ours, theirs, o.frequency), std::cout);
   std::cout << "time: bhadyn modal " << 1e3 * r.solve_seconds << " ms, ccx " << 1e3 * run.seconds
             << " ms\n";
-  return ok ? 0 : 1;
+  return kinds_ok && ok ? 0 : 1;
 }
 
 bool parse(int argc, char** argv, Args& a) {

@@ -122,6 +122,16 @@ bool print_comparison(const std::vector<KindComparison>& comparisons, std::ostre
   return all;
 }
 
+bool check_ccx_kinds(const CcxRun& run, std::ostream& out) {
+  int mixed = 0;
+  for (const CcxModeShares& k : run.kinds) {
+    if (std::max({k.lateral, k.axial, k.rest}) < kMinimumKindShare) ++mixed;
+  }
+  out << "mode kinds: " << run.kinds.size() << " CalculiX modes, " << mixed
+      << " mixed (largest kinetic-energy share below " << kMinimumKindShare << ")\n";
+  return mixed == 0;
+}
+
 void print_ccx_modes(const CcxRun& run, std::ostream& out) {
   out << "CalculiX modes (kinetic-energy shares: lateral, axial, rest = rotations):\n";
   for (std::size_t i = 0; i < run.frequencies.size() && i < run.kinds.size(); ++i) {

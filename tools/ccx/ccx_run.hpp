@@ -56,6 +56,13 @@ std::vector<KindComparison> compare_by_kind(const std::vector<ClassifiedFrequenc
 bool print_comparison(const std::vector<KindComparison>& c, std::ostream& out,
                       const std::string& prefix = "");
 
+// [-] a CalculiX mode whose largest share is below this is not one kind: the comparison by kind
+// would be meaningless for it (never seen on a straight string; the cases give >= 0.998).
+inline constexpr double kMinimumKindShare = 0.8;
+
+// Prints "mode kinds: N CalculiX modes, M mixed" and false when some mode is mixed.
+bool check_ccx_kinds(const CcxRun& run, std::ostream& out);
+
 // Shares of the CalculiX modes, one line per mode (for the engineer checking the classifier).
 void print_ccx_modes(const CcxRun& run, std::ostream& out);
 
