@@ -28,6 +28,13 @@ if(BHADYN_BUILD_TESTS)
          --tolerance-lateral 0.0013 --tolerance-torsional 0.0004 --tolerance-axial 0.0001
     EXPECT "^mode kinds: 30 CalculiX modes, 0 mixed" "^lateral: 28 modes, worst .* PASS$" "^torsional: 1 modes, worst .* PASS$"
            "^axial: 1 modes, worst .* PASS$" "torsional +1 +12\\.10[0-9]+ +12\\.09[0-9]+")
+  # Straight-hole model of the 3D-chain case (same pins): 18 lateral (0.156 %), torsional
+  # (0.049 %), axial (0.002 %); the 3D chain with the raised penalty is within 0.012 % of it.
+  bhadyn_ccx_test(straight_hole_inclined
+    ARGS ${CMAKE_CURRENT_SOURCE_DIR}/cases/inclined_bha_30deg.json --modes 20 --show-modes
+         --tolerance-lateral 0.0025 --tolerance-torsional 0.0007 --tolerance-axial 0.0001
+    EXPECT "^mode kinds: 20 CalculiX modes, 0 mixed" "^lateral: 18 modes, worst .* PASS$"
+           "^torsional: 1 modes, worst .* PASS$" "^axial: 1 modes, worst .* PASS$")
   # 3D chain (pro statics + modal about the static state), 30 deg straight hole, pinned bit and
   # three stabilizers at gauge, penalty raised to 1e11 N/m: deflection 0.054 %, moment 0.128 %
   # (of the largest), 18 lateral (0.168 %), 1 torsional (0.049 %), 1 axial (0.002 %).
