@@ -234,7 +234,8 @@ BucklingResult buckling(const model::Study& study, const BucklingOptions& option
       any_hole = true;
       const double r_body = 0.5 * (p.hole_diameter - s.properties.outer_diameter);
       const double r_tj = s.tool_joint_od ? 0.5 * (p.hole_diameter - *s.tool_joint_od) : kNaN;
-      const double r = options.use_tool_joint_clearance && s.tool_joint_od ? r_tj : r_body;
+      const double r_contact = 0.5 * p.hole_diameter - s.contact_radius;
+      const double r = options.use_tool_joint_clearance ? r_contact : r_body;
       const double fp = dawson_paslay_load(b.ei, b.buoyed_weight, p.inclination, r);
       const double f_sin = std::max(fp, b.vertical_load);
       const double f_hel = std::max(factor * fp, f_sin);

@@ -82,10 +82,9 @@ SnakingResult snaking(const model::Study& study, const SnakingOptions& options) 
     std::vector<Local> local;
     for (const LoadSample& p : s.samples) {
       if (!(p.hole_diameter > 0.0)) continue;
-      const double od = options.use_tool_joint_clearance && s.tool_joint_od
-                            ? *s.tool_joint_od
-                            : s.properties.outer_diameter;
-      const double clearance = 0.5 * (p.hole_diameter - od);
+      const double radius =
+          options.use_tool_joint_clearance ? s.contact_radius : 0.5 * s.properties.outer_diameter;
+      const double clearance = 0.5 * p.hole_diameter - radius;
       if (!(clearance > 0.0)) continue;
       double mu = s.properties.mass_per_length;
       if (options.mass != model::SnakingMass::kPipe) mu += s.properties.internal_fluid_mass;

@@ -26,6 +26,7 @@ std::vector<SectionLoads> string_loads(const model::Study& study, double spacing
     s.top = p.top;
     s.properties = model::section_properties(c, study.fluid.density);
     if (c.tool_joint && c.tool_joint->od > 0.0) s.tool_joint_od = c.tool_joint->od;
+    s.contact_radius = model::contact_radius(c);
     const int n = std::max(1, static_cast<int>(std::ceil((p.top - p.bottom) / spacing)));
     const double md_bottom = bit_md - p.bottom;
     const double tvd_bottom = tvd(md_bottom);

@@ -213,7 +213,10 @@ StraightHoleModel build_straight_hole(const model::Study& study,
     for (int e = 0; e < ne; ++e) {
       const fem::Element& el = mesh.elements[e];
       if (mesh.nodes[el.node_a].distance_from_bit < s_support - 1e-9) continue;
-      const double clearance = 0.5 * (el.hole_diameter - el.section.outer_diameter);
+      // The pipe rolls on what touches the wall (model::contact_radius: the tool joints of
+      // jointed pipe). The body's sag between joints points down whatever the roll angle, so it
+      // moves with the joints and adds no restoring moment (docs/theory/fe.md section 5).
+      const double clearance = 0.5 * el.hole_diameter - el.contact_radius;
       const double q = el.section.buoyed_weight * std::sin(out.inclination[e]);
       if (clearance <= 0.0 || q <= 0.0) continue;
       out.foundation_u2[e] = q / clearance;

@@ -22,11 +22,6 @@ struct KeyPoint {
   int blade = -1;
 };
 
-double contact_radius_of(const model::Component& c) {
-  if (c.tool_joint && c.tool_joint->od > c.od) return 0.5 * c.tool_joint->od;
-  return 0.5 * c.od;
-}
-
 model::Component with_tool_joint_mass(model::Component c) {
   if (!c.tool_joint || c.mass_per_length || c.tool_joint->joint_length <= 0.0) return c;
   const model::ToolJoint& tj = *c.tool_joint;
@@ -219,7 +214,7 @@ Mesh discretise(const model::Study& study, const MeshOptions& options) {
     e.hole_diameter = model::hole_diameter_at(study, mid);
     e.added_mass_coefficient = added_mass_coefficient(options.added_mass, e.hole_diameter, c.od);
     e.beam = beam_properties(e.section, e.added_mass_coefficient);
-    e.contact_radius = contact_radius_of(c);
+    e.contact_radius = model::contact_radius(c);
     mesh.elements.push_back(e);
   }
 
@@ -262,7 +257,7 @@ Mesh uniform_mesh(const model::Component& component, double length, int elements
     Node n;
     n.distance_from_bit = length * i / elements;
     n.measured_depth = -n.distance_from_bit;
-    n.contact_radius = contact_radius_of(component);
+    n.contact_radius = model::contact_radius(component);
     if (i == 0) n.flags |= kNodeBit;
     if (i == elements) n.flags |= kNodeModelTop;
     mesh.nodes.push_back(n);
@@ -275,7 +270,7 @@ Mesh uniform_mesh(const model::Component& component, double length, int elements
     e.section = s;
     e.added_mass_coefficient = added_mass_coefficient;
     e.beam = beam_properties(s, added_mass_coefficient);
-    e.contact_radius = contact_radius_of(component);
+    e.contact_radius = model::contact_radius(component);
     mesh.elements.push_back(e);
   }
   return mesh;

@@ -53,4 +53,10 @@ double Component::max_od() const {
   return d;
 }
 
+double contact_radius(const Component& c) {
+  double d = c.od;
+  if (c.tool_joint) d = std::max(d, c.tool_joint->od);
+  return 0.5 * d;
+}
+
 }  // namespace bhadyn::model

@@ -119,6 +119,8 @@ TEST(BucklingValidation, ToolJointClearanceAndSections) {
   s.wellbore = testing::straight_hole(360.0, 90 * kDegree, 12.25 * kInch);
   s.fluid.density = 1200.0;
   BucklingOptions o = BucklingOptions::from(s);
+  EXPECT_TRUE(o.use_tool_joint_clearance);  // the default: the contact radius (issue 13)
+  o.use_tool_joint_clearance = false;       // the body clearance first
   o.wob = 400 * kKilonewton;
   const BucklingResult body = buckling(s, o);
   ASSERT_EQ(body.sections.size(), 2u);

@@ -311,7 +311,7 @@ model::Study full_study(units::UnitSystem system) {
                                    "inertia": "50 kg.m2"}],
                 "include_tool_joints": true},
     "snaking": {"mass": "pipe", "wob": {"from": "0 kN", "to": "100 kN", "steps": 10},
-                "use_tool_joint_clearance": true},
+                "use_tool_joint_clearance": false},
     "statics": {"model_length": "150 m", "contact_stiffness": "1e7 N/m",
                 "contact_smoothing": "0.2 mm", "friction": "lowering",
                 "friction_factor": 0.28, "bit": "contact", "top": "clamped", "load_steps": 8,

@@ -31,4 +31,14 @@ inline model::Component pipe_5in(double length) {
   return reference_member("5 in DP", model::ComponentType::kDrillPipe, 0.1270, 0.10861, length);
 }
 
+// 5 in 19.5 lb/ft drill pipe with its NC50 tool joints, 6 5/8 in x 2 3/4 in, 1.5 ft box + pin
+// per 31 ft joint (tool_library dp-5in-19.5). Body section only (the joints are not in the mass
+// unless asked); the joints are what touch the wall.
+inline model::Component pipe_5in_with_joints(double length) {
+  model::Component c = pipe_5in(length);
+  c.name = "5 in DP with NC50 joints";
+  c.tool_joint = model::ToolJoint{0.168275, 0.06985, 0.4572, 9.4488};
+  return c;
+}
+
 }  // namespace bhadyn::test_support

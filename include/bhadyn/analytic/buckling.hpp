@@ -4,7 +4,8 @@
 // Inclined hole, sinusoidal (Dawson & Paslay 1984, after Paslay & Bogy 1964; reference.md 3.1):
 //   F_p = 2 sqrt(EI w sin(inc) / r)
 // EI [N.m2] of the body, w [N/m] buoyed weight, inc the inclination, r [m] radial clearance
-// (D_hole - D)/2 with D the body OD (or the tool-joint OD where known and chosen). Long straight
+// (D_hole - D)/2 with D the contact diameter (model::contact_radius: tool-joint OD of jointed
+// pipe, by default) or the body OD (use_tool_joint_clearance = false). Long straight
 // hole, no friction, no torque, continuous contact with the low side.
 // Helical (reference.md 3.2): F_hel = factor x F_p with factor sqrt(2) (Chen, Lin & Cheatham 1990,
 // loading), 2 sqrt(2) - 1 (Wu & Juvkam-Wold 1993), 2 sqrt(2) (Mitchell, loading limit) or sqrt(2)
@@ -54,8 +55,10 @@ struct BucklingOptions {
   HelicalCriterion helical = HelicalCriterion::kChenLinCheatham;
   // Lowest K of the table: a conservative screen when the neutral point is not restrained.
   VerticalCondition vertical = VerticalCondition::kPinnedTension;
-  bool use_tool_joint_clearance = false;  // r from the tool-joint OD where the section has one
-  double sample_spacing = 5.0;            // [m] along each section
+  // r from model::contact_radius (the tool joints of jointed pipe, as in the FE models); false:
+  // from the body OD (the textbook Dawson-Paslay screen of a smooth pipe).
+  bool use_tool_joint_clearance = true;
+  double sample_spacing = 5.0;                             // [m] along each section
   static BucklingOptions from(const model::Study& study);  // wob = operating.wob
   void validate() const;                                   // InputError("wob", ...)
 };

@@ -33,9 +33,9 @@ const char* snaking_mass_name(model::SnakingMass m);  // "pipe", "pipe_and_inter
 struct SnakingOptions {
   model::SnakingMass mass = model::SnakingMass::kWithAddedMass;
   model::Range wob;  // [N]; steps == 0 and to == 0: per section 0 .. its Paslay-Bogy onset WOB
-  int default_steps = 20;  // intervals of the per-section default range
-  bool use_tool_joint_clearance = false;
-  double sample_spacing = 5.0;                            // [m]
+  int default_steps = 20;                // intervals of the per-section default range
+  bool use_tool_joint_clearance = true;  // r from model::contact_radius; false: body OD
+  double sample_spacing = 5.0;           // [m]
   static SnakingOptions from(const model::Study& study);  // analysis.snaking
   void validate() const;                                  // InputError("analysis.snaking.wob", ...)
 };

@@ -30,6 +30,7 @@ struct SectionLoads {
   double top = 0.0;                     // [m]
   model::SectionProperties properties;  // body, in the study's mud
   std::optional<double> tool_joint_od;  // [m] when the component has tool-joint data
+  double contact_radius = 0.0;          // [m] model::contact_radius (tool joints of jointed pipe)
   std::vector<LoadSample> samples;      // bottom to top, both ends included
 };
 

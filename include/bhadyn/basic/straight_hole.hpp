@@ -19,7 +19,9 @@
 //    the bit, so a rigid drift or the string's own rotation is never reported as a 0 Hz mode.
 // Gravity foundation (ModalSettings::gravity_foundation, inclined holes only): elements above the
 // top lateral support (the pipe lying on the low side) get the tangential stiffness q / r on u2,
-// q = w_b sin(inclination), r = (hole diameter - body OD) / 2, and are held radially by the wall
+// q = w_b sin(inclination), r = hole radius - model::contact_radius (the tool joints of jointed
+// pipe, the body elsewhere: the same radius as the tangency point and the 3D contact), and are
+// held radially by the wall
 // (u1 = 0 at their nodes, the pipe rests on the low side). This is the mechanism behind
 // Paslay-Bogy (reference.md 3.1) and Heisig-Neubert (reference.md 4).
 // Automatic (unset) it is on when the hole at the top lateral support is inclined more than

@@ -123,4 +123,11 @@ struct Component {
   double max_od() const;
 };
 
+// [m] Contact radius of a component's body: the radius of what touches the wall between its
+// blades, the same in every model (straight-hole q/r foundation and tangency, 3D wall contact,
+// snaking and buckling screens): half the tool-joint OD for jointed pipe (the joints carry the
+// pipe; the body between them never reaches the wall), else half the body OD. Blades and
+// stabilizers are point features on top of this (fem::Node::contact_radius).
+double contact_radius(const Component& c);
+
 }  // namespace bhadyn::model

@@ -72,7 +72,9 @@ enum class SnakingMass { kPipe, kPipeAndInternalMud, kWithAddedMass };
 struct SnakingSettings {
   SnakingMass mass = SnakingMass::kWithAddedMass;
   Range wob;  // [N]; empty: 0 to the Paslay-Bogy load of each section
-  bool use_tool_joint_clearance = false;
+  // r of the screens from model::contact_radius (tool joints of jointed pipe: the same radius as
+  // the FE foundation and contact); false: from the body OD.
+  bool use_tool_joint_clearance = true;
   bool operator==(const SnakingSettings&) const = default;
 };
 
