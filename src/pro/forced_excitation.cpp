@@ -63,12 +63,41 @@ const char* excitation_kind_name(ExcitationKind k) {
   return "?";
 }
 
-ExcitationSources find_excitation_sources(const StaticModel& model, const ForcedOptions& options) {
+namespace {
+
+// The component as the case gives it (the model's copy may have its bend opened).
+const model::Component& as_given(const model::Study& study, const fem::MeshComponent& mc) {
+  const std::size_t i = static_cast<std::size_t>(mc.index);
+  if (mc.in_bha && i < study.bha.components.size()) return study.bha.components[i];
+  return mc.component;
+}
+
+// Index in mesh.components of the lowest mud motor (-1 = none).
+int lowest_motor(const fem::Mesh& mesh) {
+  for (std::size_t k = 0; k < mesh.components.size(); ++k) {
+    if (mesh.components[k].component.motor) return static_cast<int>(k);
+  }
+  return -1;
+}
+
+}  // namespace
+
+ExcitationSources find_excitation_sources(const StaticModel& model, const model::Study& study,
+                                          const ForcedOptions& options) {
   const fem::Mesh& mesh = model.mesh();
   ExcitationSources src;
   const double top = mesh.length();
-  for (const fem::MeshComponent& mc : mesh.components) {
+  const int drive = lowest_motor(mesh);
+  if (drive >= 0) {
+    const fem::MeshComponent& mc = mesh.components[drive];
+    src.has_drive = true;
+    src.drive_rev_per_volume = mc.component.motor->rev_per_volume;
+    src.drive_label = mc.name;
+  }
+  for (std::size_t k = 0; k < mesh.components.size(); ++k) {
+    const fem::MeshComponent& mc = mesh.components[k];
     const model::Component& c = mc.component;
+    const bool below_motor = drive >= 0 && static_cast<int>(k) < drive;
     if (options.imbalance) {
       for (const model::MassImbalance& im : c.imbalances) {
         const double s = mc.bottom + im.position;
@@ -77,8 +106,8 @@ ExcitationSources find_excitation_sources(const StaticModel& model, const Forced
           src.skipped.push_back(at_text("imbalance of", mc.name, s) + " is outside the model");
           continue;
         }
-        src.imbalances.push_back(
-            {node, im.mass_eccentricity, im.angle, at_text("imbalance of", mc.name, s)});
+        src.imbalances.push_back({node, im.mass_eccentricity, im.angle, below_motor,
+                                  at_text("imbalance of", mc.name, s)});
       }
     }
     if (options.motor && c.motor) {
@@ -94,14 +123,16 @@ ExcitationSources find_excitation_sources(const StaticModel& model, const Forced
     }
   }
   if (options.bend) {
-    // Same bend lookup as the static model: the node's component, or the one above at a boundary.
+    // Same bend lookup as the static model: the node's component, or the one above at a boundary;
+    // the angle and toolface as the case gives them.
     for (int i = 0; i < mesh.node_count(); ++i) {
       const fem::Node& n = mesh.nodes[i];
       if (!n.has(fem::kNodeBend) || i >= mesh.element_count()) continue;
       const fem::MeshComponent* mc = &mesh.components[n.component];
-      if (!mc->component.bend) mc = &mesh.components[mesh.elements[i].component];
-      if (!mc->component.bend) continue;
-      src.bends.push_back({i, i, mc->component.bend->angle, mc->component.bend->toolface,
+      if (!as_given(study, *mc).bend) mc = &mesh.components[mesh.elements[i].component];
+      const model::Component& c = as_given(study, *mc);
+      if (!c.bend || !(c.bend->angle > 0.0)) continue;
+      src.bends.push_back({i, i, c.bend->angle, c.bend->toolface,
                            at_text("bend of", mc->name, n.distance_from_bit)});
     }
   }
@@ -143,9 +174,17 @@ ExcitationSources find_excitation_sources(const StaticModel& model, const Forced
   return src;
 }
 
-double motor_speed(const ExcitationSources::Motor& m, const ForcedOptions& options) {
+double motor_speed(double rev_per_volume, const ForcedOptions& options) {
   if (options.motor_speed >= 0.0) return options.motor_speed;
-  return 2.0 * units::kPi * m.rev_per_volume * options.flow_rate;
+  return 2.0 * units::kPi * rev_per_volume * options.flow_rate;
+}
+
+double motor_speed(const ExcitationSources::Motor& m, const ForcedOptions& options) {
+  return motor_speed(m.rev_per_volume, options);
+}
+
+double drive_speed(const ExcitationSources& sources, const ForcedOptions& options) {
+  return sources.has_drive ? motor_speed(sources.drive_rev_per_volume, options) : 0.0;
 }
 
 std::vector<HarmonicLoad> harmonic_loads(const StaticModel& model, const ExcitationSources& src,
@@ -153,12 +192,18 @@ std::vector<HarmonicLoad> harmonic_loads(const StaticModel& model, const Excitat
   const int ndof = model.dof_count();
   std::vector<HarmonicLoad> cases;
   const double tiny = 1e-9;
+  const double omega_bit = omega_s + drive_speed(src, options);
+  for (const ExcitationSources::Imbalance& im : src.imbalances) {
+    // The part that carries the imbalance turns at the string speed, or with the bit below a
+    // motor: the force rotates forward at that speed.
+    const double w = im.below_motor ? omega_bit : omega_s;
+    if (w <= tiny) continue;
+    HarmonicLoad& c = case_at(cases, w, ndof);
+    add_whirl(c.force, im.node, im.mass_eccentricity * w * w, im.angle, +1);
+    add_kind(c, ExcitationKind::kImbalance,
+             im.below_motor ? "1x bit: imbalance below the motor" : "1x string: imbalance");
+  }
   if (omega_s > tiny) {
-    for (const ExcitationSources::Imbalance& im : src.imbalances) {
-      HarmonicLoad& c = case_at(cases, omega_s, ndof);
-      add_whirl(c.force, im.node, im.mass_eccentricity * omega_s * omega_s, im.angle, +1);
-      add_kind(c, ExcitationKind::kImbalance, "1x string: imbalance");
-    }
     for (const ExcitationSources::Bend& b : src.bends) {
       HarmonicLoad& c = case_at(cases, omega_s, ndof);
       const fem::Element& el = model.mesh().elements[b.element];
@@ -192,11 +237,8 @@ std::vector<HarmonicLoad> harmonic_loads(const StaticModel& model, const Excitat
     os << p.multiple << "x string: point load";
     add_kind(c, ExcitationKind::kPointLoad, os.str());
   }
-  double omega_m = 0.0;  // motor speed of the first motor drives the bit
-  for (std::size_t k = 0; k < src.motors.size(); ++k) {
-    const ExcitationSources::Motor& m = src.motors[k];
+  for (const ExcitationSources::Motor& m : src.motors) {
     const double wm = motor_speed(m, options);
-    if (k == 0) omega_m = wm;
     const double wf = omega_s - m.rotor_lobes * wm;  // fixed-frame orbit rate of the rotor centre
     if (std::abs(wf) <= tiny) continue;
     HarmonicLoad& c = case_at(cases, std::abs(wf), ndof);
@@ -206,7 +248,7 @@ std::vector<HarmonicLoad> harmonic_loads(const StaticModel& model, const Excitat
              wf > 0.0 ? "motor rotor nutation (forward)" : "motor rotor nutation (backward)");
   }
   if (src.bit_multiple > 0) {
-    const double omega = src.bit_multiple * (omega_s + omega_m);
+    const double omega = src.bit_multiple * omega_bit;
     if (omega > tiny) {
       HarmonicLoad& c = case_at(cases, omega, ndof);
       const int dof = fem::global_dof(0, fem::Dof::kU3);

@@ -120,7 +120,7 @@ ForcedMap analyse_forced_map(const model::Study& study, const ForcedMapOptions& 
     if (options.axis == ForcedMapAxis::kWob) {
       res = analyse_forced(study, fo);
     } else {
-      if (!shared_statics) shared_statics = analyse_statics(study, fo.statics);
+      if (!shared_statics) shared_statics = forced_static_state(study, fo);
       res = forced_about_state(*shared_statics, study, fo);
     }
     row.status = res.report.status;

@@ -46,6 +46,7 @@ double lag(Complex x) {
 // Linearised element data at the static state.
 struct ElementLinear {
   fem::Matrix12d nodal_tangent;  // T^T K_t,e T
+  fem::Matrix12d nodal_mass;     // T^T M_e T (consistent)
 };
 
 int bit_multiple_from_study(const model::Study& study, const ForcedOptions& o, std::string& label) {
@@ -74,7 +75,9 @@ void describe_sources(const ExcitationSources& s, const ForcedOptions& o,
   for (const auto& im : s.imbalances) {
     std::ostringstream os;
     os << im.label << ": m e = " << im.mass_eccentricity << " kg.m at " << im.angle / units::kDegree
-       << " deg, forward at 1x string speed";
+       << " deg, forward at "
+       << (im.below_motor ? "1x bit speed (string + motor: it turns below " + s.drive_label + ")"
+                          : std::string("1x string speed"));
     out.push_back(os.str());
   }
   for (const auto& b : s.bends) {
@@ -111,7 +114,56 @@ void describe_sources(const ExcitationSources& s, const ForcedOptions& o,
   }
 }
 
+// The linearity notes, in the words a wellsite engineer reads: what is compared with what, where
+// and at what speed, and what it means for the numbers (docs/theory/forced.md section 4).
+std::vector<std::string> linearity_notes(const ForcedResult& r) {
+  std::vector<std::string> out;
+  const auto where = [](const LinearityCheck& c) {
+    std::ostringstream os;
+    os << " at " << c.string_speed / units::kRpm << " rpm in '" << c.component << "' "
+       << c.distance_from_bit << " m from bit";
+    return os.str();
+  };
+  if (r.worst_clearance.exceeded()) {
+    const LinearityCheck& c = r.worst_clearance;
+    std::ostringstream os;
+    os << "linear result is an UPPER BOUND: dynamic lateral amplitude " << c.dynamic
+       << " m = " << c.ratio << " x the radial clearance " << c.reference << " m" << where(c)
+       << "; the string would hit the wall there, which the linear model cannot follow";
+    out.push_back(os.str());
+  }
+  if (r.worst_contact_force.exceeded()) {
+    const LinearityCheck& c = r.worst_contact_force;
+    std::ostringstream os;
+    os << "linear result is an UPPER BOUND: dynamic contact force " << c.dynamic
+       << " N = " << c.ratio << " x the static contact force " << c.reference << " N" << where(c)
+       << "; the string would lift off the wall (and hit it again) there, which the linear "
+          "model cannot follow";
+    out.push_back(os.str());
+  }
+  if (r.upper_bound_points > 0) {
+    std::ostringstream os;
+    os << r.upper_bound_points << " of " << r.points.size()
+       << " sweep points exceed the clearance or the static contact force somewhere in the BHA "
+          "(per point: linear_upper_bound)";
+    out.push_back(os.str());
+  }
+  return out;
+}
+
 }  // namespace
+
+const char* linearity_measure_name(LinearityMeasure m) {
+  switch (m) {
+    case LinearityMeasure::kNone:
+      return "none";
+    case LinearityMeasure::kClearance:
+      return "clearance";
+    case LinearityMeasure::kContactForce:
+      return "contact force";
+  }
+  return "?";
+}
 
 int ForcedResult::peak_index() const {
   int best = -1;
@@ -141,9 +193,30 @@ std::string ForcedResult::summary() const {
   return os.str();
 }
 
+model::Study bend_free_study(const model::Study& study) {
+  model::Study s = study;
+  for (model::Component& c : s.bha.components) {
+    if (c.bend) c.bend->angle = 0.0;
+  }
+  for (model::Component& c : s.drill_string.sections) {
+    if (c.bend) c.bend->angle = 0.0;
+  }
+  return s;
+}
+
+StaticsResult forced_static_state(const model::Study& study, const ForcedOptions& options) {
+  return analyse_statics(bend_free_study(study), options.statics);
+}
+
 ForcedResult forced_about_state(StaticsResult statics, const model::Study& study,
                                 const ForcedOptions& options) {
   options.validate();
+  for (const fem::MeshComponent& mc : statics.model.mesh().components) {
+    BHADYN_ASSERT(!mc.component.bend || mc.component.bend->angle == 0.0,
+                  "forced_about_state needs the bend-free static state (forced_static_state): "
+                      << mc.name << " has a " << mc.component.bend->angle / units::kDegree
+                      << " deg bend, which the harmonic load would count twice");
+  }
   ForcedResult res;
   res.options = options;
   res.statics = std::move(statics);
@@ -202,7 +275,7 @@ ForcedResult forced_about_state(StaticsResult statics, const model::Study& study
 
   const DampingMatrices damping = build_damping(model, ev.contacts, study.fluid, options);
   res.element_lateral_damping = damping.element_lateral_damping;
-  const ExcitationSources sources = find_excitation_sources(model, options);
+  const ExcitationSources sources = find_excitation_sources(model, study, options);
   for (const std::string& s : sources.skipped)
     res.notes.push_back(s);
   describe_sources(sources, options, res.excitations);
@@ -223,6 +296,8 @@ ForcedResult forced_about_state(StaticsResult statics, const model::Study& study
     const BeamResponse br =
         beam_response(data, ue, ef.hole_shape, ef.hole_shape, axial[e] / data.ea, true);
     lin[e].nodal_tangent = ef.transform.transpose() * br.tangent * ef.transform;
+    lin[e].nodal_mass =
+        ef.transform.transpose() * fem::beam_mass(el.beam, el.length) * ef.transform;
   }
   auto section_of = [&](int i) -> const model::SectionProperties& {
     return mesh.elements[i > 0 ? i - 1 : 0].section;
@@ -260,7 +335,7 @@ ForcedResult forced_about_state(StaticsResult statics, const model::Study& study
     ForcedPoint& pt = res.points[j];
     const double ws = range.at(j);
     pt.string_speed = ws;
-    pt.motor_speed = sources.motors.empty() ? 0.0 : motor_speed(sources.motors.front(), options);
+    pt.motor_speed = drive_speed(sources, options);
     const std::vector<HarmonicLoad> loads = harmonic_loads(model, sources, options, ws);
     std::vector<ForcedNode> acc(n);
     for (int i = 0; i < n; ++i)
@@ -296,14 +371,17 @@ ForcedResult forced_about_state(StaticsResult statics, const model::Study& study
       h.label = load.label;
       h.frequency_hz = load.frequency / units::kHertz;
       h.solve_residual = rep.last_residual;
-      // Element end forces in the nodal frames.
+      // Element end forces in the nodal frames: (K_t,e - omega^2 M_e) U_e, the element's own
+      // inertia included (without it the section forces miss its fixed-end part, O(h^2)).
       std::vector<Vector12cd> fe(mesh.elements.size());
+      const double w2 = load.frequency * load.frequency;
       for (int e = 0; e < mesh.element_count(); ++e) {
         const int a = mesh.elements[e].node_a;
-        // Real tangent times a complex vector as two real products (vectorised, no complex
+        // Real matrix times a complex vector as two real products (vectorised, no complex
         // library product).
-        const fem::Vector12d re = lin[e].nodal_tangent * u.segment<12>(6 * a).real();
-        const fem::Vector12d im = lin[e].nodal_tangent * u.segment<12>(6 * a).imag();
+        const fem::Matrix12d kd = lin[e].nodal_tangent - w2 * lin[e].nodal_mass;
+        const fem::Vector12d re = kd * u.segment<12>(6 * a).real();
+        const fem::Vector12d im = kd * u.segment<12>(6 * a).imag();
         fe[e].real() = re;
         fe[e].imag() = im;
       }
@@ -386,12 +464,29 @@ ForcedResult forced_about_state(StaticsResult statics, const model::Study& study
       }
       const ContactPoint& cp = model.contact_points()[i];
       const ContactResponse& cr = ev.contacts[i];
+      LinearityCheck* worst = nullptr;
+      double dynamic = 0.0, reference = 0.0;
       if (cp.active && cr.in_contact()) {
-        nd.linearity_ratio = nd.contact_force_amplitude / cr.normal_force;
+        nd.linearity_measure = LinearityMeasure::kContactForce;
+        dynamic = nd.contact_force_amplitude;
+        reference = cr.normal_force;
+        worst = &pt.contact_force;
       } else if (cp.active && cp.clearance > 0.0 && support_k[i] == 0.0) {
-        nd.linearity_ratio = nd.displacement_amplitude / cp.clearance;
+        nd.linearity_measure = LinearityMeasure::kClearance;
+        dynamic = nd.displacement_amplitude;
+        reference = cp.clearance;
+        worst = &pt.clearance;
       }
+      if (worst) nd.linearity_ratio = dynamic / reference;
       if (!in_bha(i)) continue;
+      if (worst && nd.linearity_ratio > worst->ratio) {
+        *worst = {nd.linearity_ratio,
+                  ws,
+                  nd.distance_from_bit,
+                  mesh.components[mesh.nodes[i].component].name,
+                  dynamic,
+                  reference};
+      }
       if (nd.bending_moment_amplitude > pt.max_bending_moment) {
         pt.max_bending_moment = nd.bending_moment_amplitude;
         pt.max_bending_moment_distance = nd.distance_from_bit;
@@ -429,24 +524,16 @@ ForcedResult forced_about_state(StaticsResult statics, const model::Study& study
   res.factorizations = (solver ? solver->factorizations() : 0) +
                        (prescribed_solver ? prescribed_solver->factorizations() : 0);
   res.free_dofs = solver ? solver->free_count() : model.constraints().free_count();
-  double worst_linearity = 0.0;
-  double worst_at = 0.0;
-  double worst_rpm = 0.0;
   for (const ForcedPoint& pt : res.points) {
-    if (pt.ok() && pt.max_linearity_ratio > worst_linearity) {
-      worst_linearity = pt.max_linearity_ratio;
-      worst_at = pt.max_linearity_distance;
-      worst_rpm = pt.string_speed / units::kRpm;
+    if (!pt.ok()) continue;
+    if (pt.clearance.ratio > res.worst_clearance.ratio) res.worst_clearance = pt.clearance;
+    if (pt.contact_force.ratio > res.worst_contact_force.ratio) {
+      res.worst_contact_force = pt.contact_force;
     }
+    if (pt.upper_bound()) ++res.upper_bound_points;
   }
-  if (worst_linearity > 1.0) {
-    std::ostringstream os;
-    os << "linearity: at " << worst_rpm << " rpm the dynamic amplitude at " << worst_at
-       << " m from bit is " << worst_linearity
-       << " x the clearance (or the static contact force): the string would hit (or lift off) "
-          "the wall, the linear result is an upper bound there";
-    res.notes.push_back(os.str());
-  }
+  for (std::string& note : linearity_notes(res))
+    res.notes.push_back(std::move(note));
   if (failed > 0) {
     res.report.status = SolveStatus::kSingular;
     std::ostringstream os;
@@ -462,7 +549,7 @@ ForcedResult forced_about_state(StaticsResult statics, const model::Study& study
 ForcedResult analyse_forced(const model::Study& study, const ForcedOptions& options) {
   options.validate();
   const auto t0 = Clock::now();
-  StaticsResult statics = analyse_statics(study, options.statics);
+  StaticsResult statics = forced_static_state(study, options);
   const double ts = seconds_since(t0);
   ForcedResult res = forced_about_state(std::move(statics), study, options);
   res.statics_seconds = ts;

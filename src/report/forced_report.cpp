@@ -38,6 +38,25 @@ json point_value(const pro::ForcedPoint& p, double v) {
   return p.ok() ? num(v) : json(nullptr);
 }
 
+json check_json(const pro::LinearityCheck& c, const char* dynamic_key, const char* reference_key) {
+  if (!(c.ratio > 0.0)) return nullptr;
+  return {{"ratio", c.ratio},
+          {"rpm", rpm(c.string_speed)},
+          {"distance_from_bit_m", c.distance_from_bit},
+          {"component", c.component},
+          {dynamic_key, c.dynamic},
+          {reference_key, c.reference},
+          {"upper_bound", c.exceeded()}};
+}
+
+json linearity_json(const pro::ForcedResult& r) {
+  return {{"upper_bound", r.worst_clearance.exceeded() || r.worst_contact_force.exceeded()},
+          {"upper_bound_points", r.upper_bound_points},
+          {"clearance", check_json(r.worst_clearance, "amplitude_m", "radial_clearance_m")},
+          {"contact_force",
+           check_json(r.worst_contact_force, "dynamic_contact_force_n", "static_contact_force_n")}};
+}
+
 }  // namespace
 
 json forced_json(const pro::ForcedResult& r, bool with_profiles) {
@@ -49,6 +68,7 @@ json forced_json(const pro::ForcedResult& r, bool with_profiles) {
   j["notes"] = r.notes;
   json speeds = json::array(), moment = json::array(), stress = json::array(), disp = json::array(),
        contact = json::array(), axial = json::array(), linear = json::array(),
+       clearance = json::array(), contact_ratio = json::array(), upper = json::array(),
        status = json::array(), harmonics = json::array();
   for (const pro::ForcedPoint& p : r.points) {
     speeds.push_back(rpm(p.string_speed));
@@ -58,6 +78,9 @@ json forced_json(const pro::ForcedResult& r, bool with_profiles) {
     contact.push_back(point_value(p, p.max_contact_force));
     axial.push_back(point_value(p, p.max_axial_force));
     linear.push_back(point_value(p, p.max_linearity_ratio));
+    clearance.push_back(point_value(p, p.clearance.ratio));
+    contact_ratio.push_back(point_value(p, p.contact_force.ratio));
+    upper.push_back(p.ok() ? json(p.upper_bound()) : json(nullptr));
     status.push_back(p.ok() ? "ok" : p.message);
     json hs = json::array();
     for (const pro::ForcedHarmonic& h : p.harmonics) {
@@ -76,6 +99,10 @@ json forced_json(const pro::ForcedResult& r, bool with_profiles) {
   j["max_contact_force_amplitude_n"] = contact;
   j["max_axial_force_amplitude_n"] = axial;
   j["max_linearity_ratio"] = linear;
+  j["max_amplitude_over_clearance"] = clearance;
+  j["max_dynamic_over_static_contact_force"] = contact_ratio;
+  j["linear_upper_bound"] = upper;
+  j["linearity"] = linearity_json(r);
   j["point_status"] = status;
   j["harmonics"] = harmonics;
   json crit = json::array();
@@ -142,7 +169,8 @@ json forced_json(const pro::ForcedResult& r, bool with_profiles) {
                          {"axial_force_amplitude_n", n.axial_force_amplitude},
                          {"torque_amplitude_nm", n.torque_amplitude},
                          {"contact_force_amplitude_n", n.contact_force_amplitude},
-                         {"linearity_ratio", n.linearity_ratio}});
+                         {"linearity_ratio", n.linearity_ratio},
+                         {"linearity_measure", pro::linearity_measure_name(n.linearity_measure)}});
       }
       profiles.push_back({{"rpm", rpm(p.string_speed)}, {"nodes", nodes}});
     }
@@ -166,16 +194,50 @@ Table forced_sweep_table(const pro::ForcedResult& r) {
       .add_column(
           col("Max lateral amplitude", "max_displacement_amplitude_m", D::kLength, F::kSmallLength))
       .add_column(col("Max dyn. contact force", "max_contact_force_amplitude_n", D::kForce))
-      .add_column(col("Linearity ratio", "max_linearity_ratio", D::kDimensionless, F::kDefault, 3));
+      .add_column(col("Amplitude / clearance", "max_amplitude_over_clearance", D::kDimensionless,
+                      F::kDefault, 3))
+      .add_column(col("Dyn. / static contact force", "max_dynamic_over_static_contact_force",
+                      D::kDimensionless, F::kDefault, 3))
+      .add_column(col("Linear result", "linear_result", D::kDimensionless));
   for (const pro::ForcedPoint& p : r.points) {
     if (!p.ok()) {
       t.add_row({p.string_speed, std::string("failed"), std::string(""), p.message, std::string(""),
-                 std::string(""), std::string(""), std::string("")});
+                 std::string(""), std::string(""), std::string(""), std::string(""),
+                 std::string("")});
       continue;
     }
     t.add_row({p.string_speed, p.max_bending_moment, p.max_bending_moment_distance,
                p.max_bending_moment_component, p.max_bending_stress, p.max_displacement,
-               p.max_contact_force, p.max_linearity_ratio});
+               p.max_contact_force, p.clearance.ratio, p.contact_force.ratio,
+               std::string(p.upper_bound() ? "upper bound" : "valid")});
+  }
+  return t;
+}
+
+Table forced_linearity_table(const pro::ForcedResult& r) {
+  Table t("Linearity check: worst over the sweep (above 1 the linear result is an upper bound)");
+  t.add_column(col("Check", "check", D::kDimensionless))
+      .add_column(col("String speed", "rpm", D::kAngularVelocity, F::kDefault, 5, "rpm"))
+      .add_column(col("Component", "component", D::kDimensionless))
+      .add_column(col("at", "distance_from_bit_m", D::kLength, F::kDepth))
+      .add_column(col("Dyn. lateral amplitude", "amplitude_m", D::kLength, F::kSmallLength))
+      .add_column(col("Radial clearance", "radial_clearance_m", D::kLength, F::kSmallLength))
+      .add_column(col("Dyn. contact force", "dynamic_contact_force_n", D::kForce))
+      .add_column(col("Static contact force", "static_contact_force_n", D::kForce))
+      .add_column(col("Ratio", "ratio", D::kDimensionless, F::kDefault, 3))
+      .add_column(col("Linear result", "linear_result", D::kDimensionless));
+  const std::string none;
+  const pro::LinearityCheck& a = r.worst_clearance;
+  if (a.ratio > 0.0) {
+    t.add_row({std::string("amplitude / clearance"), a.string_speed, a.component,
+               a.distance_from_bit, a.dynamic, a.reference, none, none, a.ratio,
+               std::string(a.exceeded() ? "upper bound: hits the wall" : "valid")});
+  }
+  const pro::LinearityCheck& f = r.worst_contact_force;
+  if (f.ratio > 0.0) {
+    t.add_row({std::string("dyn. / static contact force"), f.string_speed, f.component,
+               f.distance_from_bit, none, none, f.dynamic, f.reference, f.ratio,
+               std::string(f.exceeded() ? "upper bound: lifts off the wall" : "valid")});
   }
   return t;
 }
@@ -250,6 +312,9 @@ std::string forced_text(const pro::ForcedResult& r, units::UnitSystem system) {
       os << "  - " << n << "\n";
   }
   os << "\n";
+  if (r.worst_clearance.ratio > 0.0 || r.worst_contact_force.ratio > 0.0) {
+    os << forced_linearity_table(r).to_text(system) << "\n";
+  }
   if (!r.critical_speeds.empty()) os << forced_critical_speed_table(r).to_text(system) << "\n";
   os << forced_sweep_table(r).to_text(system) << "\n";
   const int peak = r.peak_index();

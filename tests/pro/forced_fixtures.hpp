@@ -4,6 +4,7 @@
 // with the confined added mass), held by the 3D model's bit pin and top pin (a pinned-pinned
 // span). Axial weight is switched off so that the span carries no axial force (reference.md 2.5).
 
+#include <Eigen/Dense>
 #include <cmath>
 #include <complex>
 
@@ -120,6 +121,58 @@ inline std::complex<double> timoshenko_pinned_response(double f0, double ei, dou
     sum += w * std::sin(k * x);
   }
   return sum;
+}
+
+}  // namespace bhadyn::test
+
+namespace bhadyn::test {
+
+// Bending moment EI w''(x) of a turning bent Euler-Bernoulli beam, pinned at x = 0 (w = w'' = 0)
+// and clamped at x = L (w = w' = 0), with a stress-free kink of angle a at x = c (slope jump
+// w'(c+) - w'(c-) = a; w, w'' and w''' continuous), turning at Omega in a straight,
+// contact-free hole. In the frame turning with the string the shape is steady and carries its
+// centrifugal load: EI w'''' = m Omega^2 w on each side of the kink, so on each segment
+// w = A1 cos bx + A2 sin bx + A3 cosh bx + A4 sinh bx, b^4 = m Omega^2 / EI; the eight boundary
+// and kink conditions give the eight constants. Omega -> 0: M(x) = 3 EI a c x / L^3 (the
+// propped cantilever's reaction R = 3 EI a c / L^3 at the pin).
+inline double turning_kink_moment(double ei, double m, double length, double c, double a,
+                                  double omega, double x) {
+  const double b = std::pow(m * omega * omega / ei, 0.25);
+  auto basis = [b](double s, int derivative) {
+    const double cs = std::cos(b * s), sn = std::sin(b * s), ch = std::cosh(b * s),
+                 sh = std::sinh(b * s);
+    Eigen::Vector4d v;
+    switch (derivative) {
+      case 0:
+        v << cs, sn, ch, sh;
+        break;
+      case 1:
+        v << -sn, cs, sh, ch;
+        break;
+      case 2:
+        v << -cs, -sn, ch, sh;
+        break;
+      default:
+        v << sn, -cs, sh, ch;
+        break;
+    }
+    return Eigen::Vector4d(v * std::pow(b, derivative));
+  };
+  Eigen::Matrix<double, 8, 8> k = Eigen::Matrix<double, 8, 8>::Zero();
+  Eigen::Matrix<double, 8, 1> rhs = Eigen::Matrix<double, 8, 1>::Zero();
+  k.block<1, 4>(0, 0) = basis(0.0, 0).transpose();
+  k.block<1, 4>(1, 0) = basis(0.0, 2).transpose();
+  k.block<1, 4>(2, 4) = basis(length, 0).transpose();
+  k.block<1, 4>(3, 4) = basis(length, 1).transpose();
+  for (int d = 0; d < 4; ++d) {
+    k.block<1, 4>(4 + d, 0) = -basis(c, d).transpose();
+    k.block<1, 4>(4 + d, 4) = basis(c, d).transpose();
+  }
+  rhs(5) = a;  // the slope jump
+  const Eigen::Matrix<double, 8, 1> coef = k.fullPivLu().solve(rhs);
+  const Eigen::Vector4d seg =
+      x < c ? Eigen::Vector4d(coef.head<4>()) : Eigen::Vector4d(coef.tail<4>());
+  return ei * basis(x, 2).dot(seg);
 }
 
 }  // namespace bhadyn::test

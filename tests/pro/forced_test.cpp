@@ -123,7 +123,7 @@ TEST(ForcedExcitation, FrequenciesAndWhirlDirections) {
   o.motor_speed = 150 * units::kRpm;
   o.bit_force_amplitude = 500.0;
   const pro::StaticModel model(s, o.statics);
-  const pro::ExcitationSources src = pro::find_excitation_sources(model, o);
+  const pro::ExcitationSources src = pro::find_excitation_sources(model, s, o);
   ASSERT_EQ(src.imbalances.size(), 1u);
   ASSERT_EQ(src.motors.size(), 1u);
   EXPECT_EQ(src.bit_multiple, 6);  // 6-blade PDC
@@ -184,6 +184,65 @@ TEST(ForcedResponse, PrescribedBitDisplacement) {
   for (const pro::ForcedPoint& p : r.points) {
     EXPECT_NEAR(p.nodes[0].axial_displacement_amplitude, 1e-3, 1e-15);
     EXPECT_GT(p.max_axial_force, 0.0);
+  }
+}
+
+// The linearity check keeps its two measures apart (docs/theory/forced.md section 4): a free
+// span whose amplitude exceeds the clearance is reported as "lateral amplitude = N x the radial
+// clearance"; a collar lying on the low side of an inclined hole, loaded harder than its static
+// contact force, as "dynamic contact force = N x the static contact force". Both flag every point
+// as an upper bound. (Before issue 13 one ratio mixed both and the note called a force ratio
+// "x the clearance".)
+TEST(ForcedLinearity, ClearanceAndContactForceAreReportedApart) {
+  {
+    const model::Study s = test::collar_span_study(18.288);
+    pro::ForcedOptions o = test::closed_form_options(s, 0.46);  // 40 elements: a midspan node
+    o.mud_damping = 50.0;
+    o.point_loads = {{9.144, 1e5, 0.0, 0.0, 0.0, 1.0}};  // ~0.7 m static deflection >> 54 mm
+    o.rpm = {30 * units::kRpm, 40 * units::kRpm, 1};
+    const pro::ForcedResult r = pro::analyse_forced(s, o);
+    ASSERT_TRUE(r.report.ok()) << r.report.message;
+    EXPECT_TRUE(r.worst_clearance.exceeded());
+    EXPECT_FALSE(r.worst_contact_force.exceeded());
+    EXPECT_EQ(r.upper_bound_points, 2);
+    const double clearance = 0.5 * (12.25 * units::kInch - 0.2032);
+    EXPECT_NEAR(r.worst_clearance.reference, clearance, 1e-9);
+    EXPECT_NEAR(r.worst_clearance.ratio, r.worst_clearance.dynamic / clearance, 1e-12);
+    const pro::ForcedPoint& p = r.points[0];
+    EXPECT_TRUE(p.upper_bound());
+    const pro::ForcedNode& mid = p.nodes[20];
+    EXPECT_NEAR(mid.distance_from_bit, 9.144, 1e-9);
+    EXPECT_EQ(mid.linearity_measure, pro::LinearityMeasure::kClearance);
+    EXPECT_NEAR(mid.linearity_ratio, mid.displacement_amplitude / clearance, 1e-12);
+    bool said = false;
+    for (const std::string& n : r.notes) {
+      EXPECT_EQ(n.find("x the clearance (or"), std::string::npos) << n;
+      said = said || (n.find("UPPER BOUND: dynamic lateral amplitude") != std::string::npos &&
+                      n.find("x the radial clearance") != std::string::npos);
+    }
+    EXPECT_TRUE(said) << "no clearance note";
+  }
+  {
+    model::Study s = test::collar_span_study(30.0);
+    s.wellbore.survey = {{0, 60 * units::kDegree, 0}, {3000, 60 * units::kDegree, 0}};
+    pro::ForcedOptions o = pro::ForcedOptions::from_study(s);
+    o.statics.mesh.max_element_length_bha = 0.5;  // 60 elements: a node at 15 m
+    o.mode_count = 0;
+    o.point_loads = {{15.0, 0.0, 2e5, 0.0, 0.0, 1.0}};  // across the hole, far above the weight
+    o.rpm = {60 * units::kRpm, 60 * units::kRpm, 0};
+    const pro::ForcedResult r = pro::analyse_forced(s, o);
+    ASSERT_TRUE(r.report.ok()) << r.report.message;
+    ASSERT_TRUE(r.worst_contact_force.exceeded()) << r.worst_contact_force.ratio;
+    EXPECT_GT(r.worst_contact_force.reference, 0.0);
+    EXPECT_NEAR(r.worst_contact_force.ratio,
+                r.worst_contact_force.dynamic / r.worst_contact_force.reference, 1e-12);
+    EXPECT_TRUE(r.points[0].upper_bound());
+    bool said = false;
+    for (const std::string& n : r.notes) {
+      said = said || (n.find("UPPER BOUND: dynamic contact force") != std::string::npos &&
+                      n.find("x the static contact force") != std::string::npos);
+    }
+    EXPECT_TRUE(said) << "no contact-force note";
   }
 }
 

@@ -73,9 +73,11 @@ TEST(ForcedExamples, MotorTopStabilizerLowersMotorPeakMoment) {
                 v == 0 ? "as shipped" : "with rotor stabilizer", peaks[v].moment, peaks[v].rpm,
                 peaks[v].at);
   }
-  EXPECT_NEAR(peaks[0].moment, 122200.0, 0.03 * 122200.0);
-  EXPECT_NEAR(peaks[0].rpm, 154.0, 2.0);
-  EXPECT_NEAR(peaks[1].moment, 64673.0, 0.03 * 64673.0);
+  // Re-recorded in issue 13 (linearised about the bend-free state, element inertia in the
+  // section forces): the as-shipped peak is at the sweep end.
+  EXPECT_NEAR(peaks[0].moment, 138015.0, 0.03 * 138015.0);
+  EXPECT_NEAR(peaks[0].rpm, 180.0, 2.0);
+  EXPECT_NEAR(peaks[1].moment, 63157.0, 0.03 * 63157.0);
   EXPECT_LT(peaks[1].moment, 0.7 * peaks[0].moment);
 }
 

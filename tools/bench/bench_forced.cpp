@@ -56,7 +56,7 @@ int main() {
   o.bit_force_amplitude = 5e3;                         // second harmonic case per point (6x bit)
   o.rpm = {20 * units::kRpm, 219 * units::kRpm, 199};  // 200 points
   o.mode_count = 0;
-  pro::StaticsResult statics = pro::analyse_statics(s, o.statics);
+  pro::StaticsResult statics = pro::forced_static_state(s, o);
   if (!statics.report.ok()) {
     std::fprintf(stderr, "statics failed: %s\n", statics.report.message.c_str());
     return 3;
@@ -74,6 +74,14 @@ int main() {
       "(damping, setup, sweep) %.3f s; %s\n",
       r.statics.model.mesh().node_count(), r.free_dofs, r.factorizations, r.sweep_seconds,
       1e3 * r.sweep_seconds / 200.0, r.solve_seconds, cpu, r.summary().c_str());
+  // Sums over the sweep to 15 digits: two solvers give the same numbers within round-off.
+  double moment_sum = 0.0, displacement_sum = 0.0;
+  for (const pro::ForcedPoint& p : r.points) {
+    moment_sum += p.max_bending_moment;
+    displacement_sum += p.max_displacement;
+  }
+  std::printf("checksum: sum of max dynamic bending moment %.15g N.m, of max amplitude %.15g m\n",
+              moment_sum, displacement_sum);
   std::printf("target: under 1 s for the 200-point sweep\n");
   return 0;
 }

@@ -6,9 +6,11 @@
 // forward (clockwise seen from above = positive about the downhole tangent, high side towards
 // right side) with amplitude A has F_hs = A e^{i phi}, F_rs = -i A e^{i phi}; a backward whirl
 // has F_rs = +i A e^{i phi}.
-//   imbalance m e at a node        A = m e Omega_s^2, forward, omega = Omega_s
+//   imbalance m e at a node        A = m e Omega^2, forward, omega = Omega the speed of the part
+//                                  that carries it: Omega_s, or Omega_s + Omega_m below a motor
 //   bent housing / bent sub        the natural kink a (sin tf, -cos tf) turns with the string:
-//                                  equivalent load T^T K_b dn (dn: complex kink), omega = Omega_s
+//                                  equivalent load T^T K_b dn (dn: complex kink), omega = Omega_s,
+//                                  about the bend-free static state (forced_response.hpp)
 //   PDM rotor (reference.md 5.3)   the rotor centre orbits at Omega_s - n_r Omega_m in the fixed
 //                                  frame: A = m_r e_r (Omega_s - n_r Omega_m)^2, backward when
 //                                  negative, omega = |Omega_s - n_r Omega_m|
@@ -39,6 +41,9 @@ struct ExcitationSources {
     int node = 0;
     double mass_eccentricity = 0.0;  // [kg.m]
     double angle = 0.0;              // [rad]
+    // Below the lowest mud motor (a component under it, bit side): it turns with the bit, at
+    // Omega_s + Omega_m; elsewhere (the motor housing included) with the string.
+    bool below_motor = false;
     std::string label;
   };
   struct Bend {
@@ -59,18 +64,29 @@ struct ExcitationSources {
   std::vector<Imbalance> imbalances;
   std::vector<Bend> bends;
   std::vector<Motor> motors;
+  // The lowest mud motor drives everything below it (bit speed Omega_s + Omega_m), whether or
+  // not its rotor nutation is an excitation (ForcedOptions::motor).
+  bool has_drive = false;
+  double drive_rev_per_volume = 0.0;  // [rev/m3]
+  std::string drive_label;
   std::vector<int> point_load_nodes;  // one per ForcedOptions::point_loads
   int bit_multiple = 0;               // k of the axial bit excitation (0 = none)
   std::string bit_label;
   std::vector<std::string> skipped;  // sources outside the model, in plain words
 };
 
-// Finds the sources of `options` on the model's mesh. Throws InputError when a point load is not
-// at a mesh node.
-ExcitationSources find_excitation_sources(const StaticModel& model, const ForcedOptions& options);
+// Finds the sources of `options` on the model's mesh. The bends come from `study` (the case as
+// given): the model itself may be the bend-free one the response is linearised about. Throws
+// InputError when a point load is not at a mesh node.
+ExcitationSources find_excitation_sources(const StaticModel& model, const model::Study& study,
+                                          const ForcedOptions& options);
 
-// Motor speed relative to the housing [rad/s] for a motor source under `options`.
+// Motor speed relative to the housing [rad/s]: ForcedOptions::motor_speed when given, else
+// rev_per_volume x flow rate.
+double motor_speed(double rev_per_volume, const ForcedOptions& options);
 double motor_speed(const ExcitationSources::Motor& m, const ForcedOptions& options);
+// Speed of the bit relative to the string [rad/s]: the lowest motor's speed (0 without one).
+double drive_speed(const ExcitationSources& sources, const ForcedOptions& options);
 
 // One harmonic case: every excitation at the same frequency, superposed.
 struct HarmonicLoad {

@@ -33,6 +33,26 @@
 
 namespace bhadyn::pro {
 
+// What the linearity ratio of a node compares (docs/theory/forced.md section 4).
+enum class LinearityMeasure {
+  kNone,          // no wall check (no contact radius, or a blade held as a support)
+  kClearance,     // free node: dynamic lateral amplitude / radial clearance to the wall
+  kContactForce,  // node in static wall contact: dynamic contact force / static contact force
+};
+const char* linearity_measure_name(LinearityMeasure m);  // "none", "clearance", "contact force"
+
+// The worst node of one linearity measure (over the BHA at a point, or over the sweep).
+struct LinearityCheck {
+  double ratio = 0.0;              // [-] dynamic / reference; > 1: the linear result is an upper
+                                   // bound (the string would hit, or lift off, the wall)
+  double string_speed = 0.0;       // [rad/s]
+  double distance_from_bit = 0.0;  // [m]
+  std::string component;
+  double dynamic = 0.0;    // [m] lateral amplitude (kClearance) or [N] dynamic contact force
+  double reference = 0.0;  // [m] radial clearance (kClearance) or [N] static contact force
+  bool exceeded() const { return ratio > 1.0; }
+};
+
 struct ForcedNode {
   double distance_from_bit = 0.0;             // [m]
   double displacement_amplitude = 0.0;        // [m] lateral, semi-major axis of the orbit
@@ -50,10 +70,11 @@ struct ForcedNode {
   double axial_force_amplitude = 0.0;         // [N]
   double torque_amplitude = 0.0;              // [N.m]
   double contact_force_amplitude = 0.0;       // [N] dynamic wall force at nodes in static contact
-  // [-] linearity check: displacement amplitude / clearance (free nodes) or dynamic contact force /
-  // static normal force (nodes in contact); > 1 means the linear result is not valid there (wall
-  // impact or lift-off).
+  // [-] linearity check (linearity_measure says which): lateral amplitude / radial clearance
+  // (free nodes) or dynamic contact force / static contact force (nodes in static contact); > 1:
+  // the string would hit (or lift off) the wall, the linear result is an upper bound there.
   double linearity_ratio = 0.0;
+  LinearityMeasure linearity_measure = LinearityMeasure::kNone;
 };
 
 struct ForcedHarmonic {
@@ -75,12 +96,16 @@ struct ForcedPoint {
   double max_bending_moment = 0.0;           // [N.m]
   double max_bending_moment_distance = 0.0;  // [m] where
   std::string max_bending_moment_component;
-  double max_bending_stress = 0.0;                // [Pa]
-  double max_displacement = 0.0;                  // [m]
-  double max_contact_force = 0.0;                 // [N]
-  double max_axial_force = 0.0;                   // [N]
-  double max_linearity_ratio = 0.0;               // [-]
-  double max_linearity_distance = 0.0;            // [m]
+  double max_bending_stress = 0.0;      // [Pa]
+  double max_displacement = 0.0;        // [m]
+  double max_contact_force = 0.0;       // [N]
+  double max_axial_force = 0.0;         // [N]
+  double max_linearity_ratio = 0.0;     // [-] the larger of the two checks
+  double max_linearity_distance = 0.0;  // [m]
+  LinearityCheck clearance;             // worst free BHA node
+  LinearityCheck contact_force;         // worst BHA node in static contact
+  // A ratio above 1 somewhere in the BHA: the amplitudes of this point are an upper bound.
+  bool upper_bound() const { return clearance.exceeded() || contact_force.exceeded(); }
   std::vector<ForcedNode> nodes;                  // every node of the model (when keep_profiles)
   std::vector<double> connection_dynamic_stress;  // [Pa] per ForcedResult::connections
   std::vector<double> connection_alternating_stress;  // [Pa] rotating-material bound
@@ -92,8 +117,10 @@ struct ForcedConnection {
   double distance_from_bit = 0.0;  // [m]
   std::string below;               // component below (bit side)
   std::string above;
-  double section_modulus = 0.0;         // [m3] I / (OD/2), the weaker side
-  double static_bending_moment = 0.0;   // [N.m]
+  double section_modulus = 0.0;  // [m3] I / (OD/2), the weaker side
+  // [N.m] of the bend-free static state: fixed in the hole (gravity, hole curvature, wall), so it
+  // alternates at 1x string speed in the turning material.
+  double static_bending_moment = 0.0;
   double max_dynamic_stress = 0.0;      // [Pa] over the sweep
   double max_alternating_stress = 0.0;  // [Pa] over the sweep (rotating-material bound)
   double speed_at_max = 0.0;            // [rad/s] string speed of max_alternating_stress
@@ -111,6 +138,10 @@ struct ForcedResult {
   std::vector<std::string> excitations;  // what excites the model, in plain words
   std::vector<std::string> notes;        // skipped sources, linearity warnings
   std::vector<ForcedPoint> points;
+  // Worst linearity checks over the sweep, and how many points are an upper bound.
+  LinearityCheck worst_clearance;
+  LinearityCheck worst_contact_force;
+  int upper_bound_points = 0;
   std::vector<ForcedConnection> connections;
   std::vector<double> element_lateral_damping;  // [N.s/m2] at 1 rad/s (formula) or the override
   int free_dofs = 0;
@@ -124,9 +155,20 @@ struct ForcedResult {
   std::string summary() const;
 };
 
-// Statics (ForcedOptions::statics), modes (mode_count) and the sweep.
+// Statics of the bend-free string (forced_static_state), modes (mode_count) and the sweep.
 ForcedResult analyse_forced(const model::Study& study, const ForcedOptions& options);
-// The sweep about a given static state (maps reuse one static state over several sweeps).
+
+// The state the vibrations are linearised about. A bent housing / bent sub turns with the
+// string, so its kink is harmonic with zero mean: the mean (static) state is that of the string
+// with every bend opened, and the whole turning kink is the harmonic load (docs/theory/forced.md
+// section 2.1). Linearising about the state WITH the bend at its toolface and adding the turning
+// kink counts the bend twice.
+model::Study bend_free_study(const model::Study& study);  // every bend angle 0, bend nodes kept
+StaticsResult forced_static_state(const model::Study& study, const ForcedOptions& options);
+
+// The sweep about a given static state (maps reuse one static state over several sweeps): it must
+// be forced_static_state(study, options) (asserted: no bend in its model); `study` is the case as
+// given, with its bends.
 ForcedResult forced_about_state(StaticsResult statics, const model::Study& study,
                                 const ForcedOptions& options);
 

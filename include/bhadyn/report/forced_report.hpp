@@ -6,7 +6,15 @@
 //   {"status", "message", "summary", "excitations": [...], "notes": [...],
 //    "rpm": [...], "max_dynamic_bending_moment_nm": [...], "max_dynamic_bending_stress_pa": [...],
 //    "max_displacement_amplitude_m": [...], "max_contact_force_amplitude_n": [...],
-//    "max_axial_force_amplitude_n": [...], "max_linearity_ratio": [...], "point_status": [...],
+//    "max_axial_force_amplitude_n": [...], "max_linearity_ratio": [...],
+//    "max_amplitude_over_clearance": [...], "max_dynamic_over_static_contact_force": [...],
+//    "linear_upper_bound": [bool per point],
+//    "linearity": {"upper_bound", "upper_bound_points",
+//                  "clearance": {"ratio", "rpm", "distance_from_bit_m", "component", "amplitude_m",
+//                                "radial_clearance_m", "upper_bound"} | null,
+//                  "contact_force": {..., "dynamic_contact_force_n", "static_contact_force_n",
+//                                    "upper_bound"} | null},
+//    "point_status": [...],
 //    "harmonics": [[{"label", "frequency_hz", "max_bending_moment_nm"}]],
 //    "critical_speeds": [{"mode", "kind", "frequency_hz", "multiple", "rpm", "label"}],
 //    "connections": [{"distance_from_bit_m", "below", "above", "static_bending_moment_nm",
@@ -35,6 +43,8 @@ nlohmann::json forced_json(const pro::ForcedResult& r, bool with_profiles = true
 
 // Resonance curve: one row per sweep point (rpm, maxima over the BHA, where, linearity).
 Table forced_sweep_table(const pro::ForcedResult& r);
+// Linearity: the worst amplitude / clearance and dynamic / static contact force over the sweep.
+Table forced_linearity_table(const pro::ForcedResult& r);
 // Profile along the string at one sweep point (amplitudes and phases per node).
 Table forced_profile_table(const pro::ForcedResult& r, int point);
 // Connections: static moment, max dynamic and alternating stress over the sweep, endurance check.
