@@ -18,7 +18,8 @@ int run_modal(const CommonOptions& opts) {
   const pro::ModalResult r = pro::analyse_modal(study, o);
   const units::UnitSystem system = display_units(opts, study);
   const bool quiet = opts.json_path == "-";
-  if (!quiet) std::cout << r.statics.summary() << "\n" << r.summary() << "\n";
+  // A failure is printed once, on stderr, below.
+  if (!quiet && r.report.ok()) std::cout << r.statics.summary() << "\n" << r.summary() << "\n";
   if (r.report.ok() && !quiet) {
     std::cout << "\n"
               << report::modal_mode_table(r).to_text(system) << "\n"

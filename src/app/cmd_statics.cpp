@@ -19,9 +19,9 @@ int run_statics(const CommonOptions& opts, bool to_surface) {
   const pro::StaticsResult r = pro::analyse_statics(study, o);
   const units::UnitSystem system = display_units(opts, study);
   const bool quiet = opts.json_path == "-";
-  if (!quiet) std::cout << r.summary() << "\n";
+  // A failure is printed once, on stderr, below.
   if (r.report.ok() && !quiet) {
-    std::cout << "\n"
+    std::cout << r.summary() << "\n\n"
               << report::statics_bit_table(r).to_text(system) << "\n"
               << report::statics_contact_table(r).to_text(system) << "\n"
               << report::statics_node_table(r).to_text(system);

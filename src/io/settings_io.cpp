@@ -15,6 +15,7 @@ using D = units::Dimension;
 using F = units::Flavour;
 using model::AddedMassModel;
 using model::AxialBitCondition;
+using model::BladeOnWall;
 using model::IntegratorScheme;
 using model::NatfreqBitCondition;
 using model::SnakingMass;
@@ -51,7 +52,10 @@ const Names<StaticsBitSupport> kStaticsBit = {{"pinned", StaticsBitSupport::kPin
                                               {"contact", StaticsBitSupport::kContact}};
 const Names<StaticsTopSupport> kStaticsTop = {{"pinned", StaticsTopSupport::kPinned},
                                               {"clamped", StaticsTopSupport::kClamped},
-                                              {"free", StaticsTopSupport::kFree}};
+                                              {"free", StaticsTopSupport::kFree},
+                                              {"guided", StaticsTopSupport::kGuided}};
+const Names<BladeOnWall> kBladeOnWall = {{"pinned", BladeOnWall::kPinned},
+                                         {"linearised", BladeOnWall::kLinearised}};
 const Names<SnakingMass> kSnakingMass = {
     {"pipe", SnakingMass::kPipe},
     {"pipe_and_internal_mud", SnakingMass::kPipeAndInternalMud},
@@ -87,10 +91,10 @@ void read_mesh(const JsonObject& a, model::MeshSettings& m) {
 void read_modal(const JsonObject& a, model::ModalSettings& m) {
   const nlohmann::json* v = block(a, "modal");
   if (v == nullptr) return;
-  const JsonObject o(
-      *v, a.path("modal"), a.system(),
-      {"mode_count", "model_length", "top_boundary", "gravity_foundation", "added_mass",
-       "bit_axial", "bit_axial_stiffness", "bit_torsional_stiffness", "avoid_band"});
+  const JsonObject o(*v, a.path("modal"), a.system(),
+                     {"mode_count", "model_length", "top_boundary", "gravity_foundation",
+                      "added_mass", "bit_axial", "bit_axial_stiffness", "bit_torsional_stiffness",
+                      "avoid_band", "blade_on_wall"});
   o.integer("mode_count", m.mode_count, 1, 1000);
   o.quantity("model_length", D::kLength, F::kDefault, m.model_length, Check::kNonNegative);
   o.enumeration("top_boundary", m.top_boundary, kTopBoundary);
@@ -111,6 +115,7 @@ void read_modal(const JsonObject& a, model::ModalSettings& m) {
              m.bit_torsional_stiffness, Check::kNonNegative);
   o.quantity("avoid_band", D::kDimensionless, F::kDefault, m.avoid_band, Check::kNonNegative);
   if (m.avoid_band >= 1.0) throw InputError(o.path("avoid_band"), "must be below 1 (100 %)");
+  o.enumeration("blade_on_wall", m.blade_on_wall, kBladeOnWall);
   if (m.bit_axial == AxialBitCondition::kSpring && !(m.bit_axial_stiffness > 0.0)) {
     throw InputError(o.path("bit_axial_stiffness"),
                      "must be positive when bit_axial is \"spring\"");
@@ -294,7 +299,8 @@ nlohmann::ordered_json analysis_to_json(const model::AnalysisSettings& a, units:
       {"bit_axial", name_of(m.bit_axial, kBitAxial)},
       {"bit_axial_stiffness", q(m.bit_axial_stiffness, D::kStiffness)},
       {"bit_torsional_stiffness", q(m.bit_torsional_stiffness, D::kRotationalStiffness)},
-      {"avoid_band", m.avoid_band}};
+      {"avoid_band", m.avoid_band},
+      {"blade_on_wall", name_of(m.blade_on_wall, kBladeOnWall)}};
   j["lateral_map"] = {{"mode_count", a.lateral_map.mode_count},
                       {"wob", range_to_json(a.lateral_map.wob, D::kForce, sys)}};
   const model::NatfreqSettings& n = a.natfreq;

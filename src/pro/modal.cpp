@@ -64,6 +64,7 @@ ModalOptions ModalOptions::from_study(const model::Study& study) {
   o.statics = StaticsOptions::from_study(study);
   o.mode_count = study.analysis.modal.mode_count;
   o.avoid_band = study.analysis.modal.avoid_band;
+  o.blade_on_wall = study.analysis.modal.blade_on_wall;
   return o;
 }
 
@@ -92,7 +93,6 @@ ModalResult modal_about_state(StaticsResult statics, const ModalOptions& options
     return res;
   }
   const StaticModel& model = res.statics.model;
-  const fem::DofConstraints& bc = model.constraints();
   ModelEvaluation ev = model.evaluate(res.statics.state, 1.0, true, false);
   res.stiffness = ev.tangent;
   if (!options.contact_stiffness) {
@@ -108,8 +108,11 @@ ModalResult modal_about_state(StaticsResult statics, const ModalOptions& options
     res.stiffness += a.build();
   }
   res.mass = model.mass();
-  const fem::SparseMatrix k = bc.reduce(res.stiffness);
-  const fem::SparseMatrix m = bc.reduce(res.mass);
+  res.supports = modal_supports(
+      model, options.contact_stiffness ? ev.contacts : std::vector<ContactResponse>{},
+      options.blade_on_wall);
+  const fem::SparseMatrix k = res.supports.project(model, res.stiffness);
+  const fem::SparseMatrix m = res.supports.project(model, res.mass);
   res.free_dof_count = static_cast<int>(k.rows());
   fem::EigenOptions eo = options.eigen;
   eo.mode_count = std::min(options.mode_count, res.free_dof_count - 1);
@@ -124,7 +127,7 @@ ModalResult modal_about_state(StaticsResult statics, const ModalOptions& options
     mode.index = static_cast<int>(res.modes.size()) + 1;
     mode.eigenvalue = lambda;
     mode.frequency_hz = std::sqrt(lambda) / (2.0 * units::kPi);
-    mode.vector = bc.expand(Eigen::VectorXd(er.vectors.col(j)));
+    mode.vector = res.supports.expand(model, Eigen::VectorXd(er.vectors.col(j)));
     const EnergyShares s = classify_mode(res.mass, mode.vector);
     mode.kind = s.kind;
     mode.lateral_share = s.lateral;

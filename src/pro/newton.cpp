@@ -72,6 +72,25 @@ std::string where(const StaticModel& model, int dof) {
   return os.str();
 }
 
+// What the engineer can do about a failed solve, from what is known to be true of it.
+std::string failure_hint(const StaticModel& model, bool singular) {
+  const StaticsOptions& o = model.options();
+  const bool free_bit = o.bit != BitSupport::kPinned;
+  if (o.top == StaticsTop::kFree || (free_bit && o.top != StaticsTop::kClamped)) {
+    return std::string("with a ") + (o.top == StaticsTop::kFree ? "free top" : "bit not pinned") +
+           " only the wall holds the string laterally, and a string off the wall pivots freely; "
+           "a guided top (analysis.statics.top = \"guided\") is the usual condition for a BHA "
+           "cut out of a longer string, or model more string above it.";
+  }
+  if (singular) {
+    return "the tangent is singular: part of the string has no lateral support or the WOB is "
+           "above the buckling load of a span off the wall (lower the WOB to check).";
+  }
+  return "the wall contact set did not settle or the string is past buckling: raise "
+         "analysis.statics.max_iterations or load_steps, lower contact_stiffness, or lower the "
+         "WOB to see whether a state below buckling converges.";
+}
+
 }  // namespace
 
 EquilibriumSolution solve_stepped(const StaticModel& model, Eigen::VectorXd start,
@@ -85,6 +104,7 @@ EquilibriumSolution solve_stepped(const StaticModel& model, Eigen::VectorXd star
     if (bc.is_fixed(d)) sol.u(d) = 0.0;
   }
   StepSolver solver(model.has_friction());
+  const double f_scale = std::max(model.external_load().norm(), 1.0);  // [N] load scale
 
   fem::PatternAssembler tangent = model.tangent_assembler();
   auto reduced_residual = [&](const Eigen::VectorXd& u, double lambda, ModelEvaluation* ev,
@@ -155,7 +175,15 @@ EquilibriumSolution solve_stepped(const StaticModel& model, Eigen::VectorXd star
           {static_cast<int>(sol.report.history.size()) + 1, lambda, inc.residual, step});
       const bool force_ok = inc.residual <= o.force_tolerance * f_ref;
       const bool disp_ok = step <= o.displacement_tolerance + 1e-9 * u.lpNorm<Eigen::Infinity>();
-      if ((force_ok && disp_ok) || inc.residual <= 1e-3 * o.force_tolerance * f_ref) {
+      // Near a bifurcation and past buckling the tangent is nearly singular, so a residual at
+      // round-off level still gives steps above displacement_tolerance, and a state in
+      // equilibrium was cut as "not converged" (the rotary example at 150 klbf stopped at load
+      // factor 0.02 with a residual of 2e-5 N). So a residual below 1e-2 force_tolerance of the
+      // full load scale (||f_ext|| at lambda = 1, not the small lambda f_ext of an early
+      // increment) is converged whatever the step.
+      const bool at_load_scale = inc.residual <= 1e-2 * o.force_tolerance * f_scale;
+      if ((force_ok && disp_ok) || at_load_scale ||
+          inc.residual <= 1e-3 * o.force_tolerance * f_ref) {
         // Stability of the equilibrium found: inertia of the tangent there.
         std::string why2;
         if (solver.factorize(tangent.matrix(), why2)) sol.negative_pivots = solver.negative();
@@ -206,7 +234,7 @@ EquilibriumSolution solve_stepped(const StaticModel& model, Eigen::VectorXd star
       os << "statics did not converge at load factor " << target << " (last converged " << lambda
          << ") after " << sol.step_cuts << " step cuts: " << last_why << "; last residual "
          << inc.residual << " N, worst at " << where(model, sol.worst_dof)
-         << ". Hint: check the hole sizes against the components, or raise load_steps.";
+         << ". Hint: " << failure_hint(model, inc.singular);
       sol.report.message = os.str();
       sol.report.last_residual = inc.residual;
       sol.load_factor = lambda;
@@ -277,6 +305,11 @@ EquilibriumSolution solve_from(const StaticModel& model, const Eigen::VectorXd& 
   return sol;
 }
 }  // namespace
+
+EquilibriumSolution solve_equilibrium_from(const StaticModel& model, const Eigen::VectorXd& start,
+                                           double lambda_start) {
+  return solve_from(model, start, lambda_start, model.options().max_iterations);
+}
 
 EquilibriumSolution solve_equilibrium(const StaticModel& model) {
   // Start from the soft-string guess (string nodes on the wall); when that fails, from the hole

@@ -175,6 +175,13 @@ void StaticModel::build_constraints() {
   constraints_.fix(top, fem::Dof::kU3);
   constraints_.fix(top, fem::Dof::kTheta3);
   if (options_.top == StaticsTop::kFree) return;
+  if (options_.top == StaticsTop::kGuided) {
+    // A BHA cut out of a longer string: the string above continues along the hole, so the slope
+    // is the hole's; laterally the top lies on the wall through its own contact.
+    constraints_.fix(top, fem::Dof::kTheta1);
+    constraints_.fix(top, fem::Dof::kTheta2);
+    return;
+  }
   constraints_.pin_lateral(top);
   if (options_.top == StaticsTop::kClamped) {
     constraints_.fix(top, fem::Dof::kTheta1);
@@ -321,12 +328,17 @@ fem::SparseMatrix StaticModel::wob_geometric_stiffness() const {
 Eigen::VectorXd StaticModel::initial_guess() const {
   Eigen::VectorXd u = Eigen::VectorXd::Zero(dof_count());
   if (!options_.soft_string_start) return u;
+  const bool free_top = options_.top == StaticsTop::kFree;
   const Eigen::Vector3d down(0.0, 0.0, 1.0);
   for (int i = 0; i < mesh_.node_count(); ++i) {
     const fem::Element& below = mesh_.elements[std::max(i - 1, 0)];
     const fem::Element& above = mesh_.elements[std::min(i, mesh_.element_count() - 1)];
     const ContactPoint& cp = contacts_[i];
-    if (below.in_bha || above.in_bha || !cp.active || constraints_.is_fixed(6 * i)) continue;
+    // BHA nodes start on the hole axis (a BHA is held by its stabilizers, mostly off the wall),
+    // except with a free top: then nothing but the wall holds the BHA laterally above the bit,
+    // and a start off the wall is a mechanism (the string pivots about the bit).
+    const bool bha = below.in_bha || above.in_bha;
+    if ((bha && !free_top) || !cp.active || constraints_.is_fixed(6 * i)) continue;
     const NodeFrame& nf = geometry_.nodes[i];
     const double w = 0.5 * (below.section.buoyed_weight + above.section.buoyed_weight);
     const double tension = 0.5 * (axial_estimate_[std::max(i - 1, 0)] +

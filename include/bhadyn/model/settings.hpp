@@ -18,6 +18,11 @@ struct MeshSettings {
 enum class TopBoundary { kPinned, kClamped, kFree, kContinued };
 enum class AddedMassModel { kNone, kUnconfined, kConfined };  // C_m = 0, 1, (Dh2+D2)/(Dh2-D2)
 enum class AxialBitCondition { kFree, kFixed, kSpring };
+// How a blade (stabilizer, reamer, bit gauge) lying on the wall acts in the 3D modal analysis
+// about the static state (docs/theory/modal.md 2): pinned (both lateral motions held, as
+// engineering practice treats stabilizers) or linearised (held across the hole, free to roll
+// round the wall against the normal-force x wall-curvature stiffness F_n / r).
+enum class BladeOnWall { kPinned, kLinearised };
 
 struct ModalSettings {
   int mode_count = 20;
@@ -33,6 +38,8 @@ struct ModalSettings {
   double bit_axial_stiffness = 0.0;      // [N/m] for kSpring
   double bit_torsional_stiffness = 0.0;  // [N.m/rad] 0 = free in torsion
   double avoid_band = 0.15;              // [-] +- fraction around each critical speed
+  // 3D modal only (pro/modal.hpp): how a blade resting on the wall acts in the modes.
+  BladeOnWall blade_on_wall = BladeOnWall::kPinned;
   bool operator==(const ModalSettings&) const = default;
 };
 
@@ -92,6 +99,7 @@ enum class StaticsTopSupport {
   kPinned,   // lateral displacement fixed at the hole centre
   kClamped,  // lateral displacement and rotations fixed (tangent to the hole)
   kFree,     // laterally free: the top node rests on the wall through its contact
+  kGuided,   // slope fixed (tangent to the hole), laterally free to lie on the wall
 };
 
 struct StaticsSettings {

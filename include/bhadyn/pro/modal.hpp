@@ -4,9 +4,12 @@
 // K_t = d r / d u at the converged static state (lambda = 1): elastic + geometric (the axial force
 // of each element) + active contact (penalty along the normal AND the normal-force x wall
 // curvature term F_n / rho tangentially); friction is left out of K_t (it dissipates, it does not
-// store energy). M is the consistent mass with internal mud and the external added mass of the
-// mesh (fem::beam_mass), rotated to the hole frames. The lowest modes of K_t phi = omega^2 M phi on
-// the free DOFs (same constraints as the statics) come from fem::solve_vibration.
+// store energy). The nodes in wall contact are then held by the k -> inf limit of the contact
+// (modal_supports.hpp: pinned at gauge contacts and, by choice, at blades; held across the hole
+// and free round it elsewhere), so that the frequencies do not depend on the penalty. M is the
+// consistent mass with internal mud and the external added mass of the mesh (fem::beam_mass),
+// rotated to the hole frames. The lowest modes of K_t phi = omega^2 M phi on the free DOFs (same
+// constraints as the statics) come from fem::solve_vibration.
 //
 // For the harmonic response built on top: ModalResult keeps the static result (model, state,
 // constraints, node / element maps), K_t and M (full, hole frames), so that
@@ -15,6 +18,7 @@
 #include <vector>
 
 #include "bhadyn/fem/eigen_solver.hpp"
+#include "bhadyn/pro/modal_supports.hpp"
 #include "bhadyn/pro/mode_classification.hpp"
 #include "bhadyn/pro/statics.hpp"
 
@@ -44,10 +48,13 @@ struct Mode {
 struct ModalOptions {
   StaticsOptions statics;
   int mode_count = 20;
-  double avoid_band = 0.15;       // [-]
-  int bit_multiple = 0;           // 0 = from the bit (blade / cone count); < 0 = none
-  bool contact_stiffness = true;  // include the active contact tangent (switch off to compare)
-  fem::EigenOptions eigen;        // mode_count is set from mode_count
+  double avoid_band = 0.15;  // [-]
+  int bit_multiple = 0;      // 0 = from the bit (blade / cone count); < 0 = none
+  // Include the active contact (tangent and supports); switch off to compare with models
+  // without wall contact.
+  bool contact_stiffness = true;
+  BladeOnWall blade_on_wall = BladeOnWall::kPinned;  // analysis.modal.blade_on_wall
+  fem::EigenOptions eigen;                           // mode_count is set from mode_count
   static ModalOptions from_study(const model::Study& study);
   void validate() const;
 };
@@ -57,10 +64,11 @@ struct ModalResult {
   StaticsResult statics;
   fem::SparseMatrix stiffness;  // K_t, full
   fem::SparseMatrix mass;       // M, full
+  ModalSupports supports;       // how the wall-contact nodes are held in the modes
   std::vector<Mode> modes;
   std::vector<CriticalSpeed> critical_speeds;
   int bit_multiple = 0;
-  int free_dof_count = 0;
+  int free_dof_count = 0;  // modal DOFs (after the statics' constraints and the supports)
   double solve_seconds = 0.0;
   std::string summary() const;
 };

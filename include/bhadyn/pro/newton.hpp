@@ -11,7 +11,9 @@
 //    makes it unsymmetric.
 //  - Line search: du is scaled by alpha = 1, 1/2, 1/4, ... until ||r|| decreases (Armijo, 1e-4).
 //  - Converged when ||r||_2 <= force_tolerance * F_ref (F_ref = max(||lambda f_ext||, ||r(u_0)||,
-//    1 N)) and ||du||_inf <= displacement_tolerance + 1e-9 ||u||_inf.
+//    1 N)) and ||du||_inf <= displacement_tolerance + 1e-9 ||u||_inf, or whatever the step when
+//    ||r||_2 <= 1e-2 force_tolerance ||f_ext(lambda = 1)|| (near buckling the tangent is nearly
+//    singular and round-off residuals still give large steps).
 // Failure is a status with the history, the last residual and where the worst residual sits.
 
 #include <Eigen/Core>
@@ -33,5 +35,10 @@ struct EquilibriumSolution {
 };
 
 EquilibriumSolution solve_equilibrium(const StaticModel& model);
+// The same from a given start state (full DOF vector) at load factor lambda_start (1: the start
+// is a state at full load, e.g. a buckled shape to follow the post-buckling branch), with the
+// penalty continuation of solve_equilibrium but no restarts.
+EquilibriumSolution solve_equilibrium_from(const StaticModel& model, const Eigen::VectorXd& start,
+                                           double lambda_start);
 
 }  // namespace bhadyn::pro
