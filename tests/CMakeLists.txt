@@ -29,6 +29,7 @@ foreach(layer IN LISTS BHADYN_TEST_LAYERS)
   bhadyn_add_test_group(${layer} slow slow)
 endforeach()
 
+include(${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.cmake)  # bhadyn_cli_test: exit code + output
 file(GLOB parts CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/tests.cmake)
 foreach(part IN LISTS parts)
   if(NOT BHADYN_BUILD_GUI AND part MATCHES "/gui/tests.cmake$")

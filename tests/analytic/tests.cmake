@@ -1,39 +1,40 @@
 # CLI tests of the analytical commands (label cli): natfreq, buckling and snaking run end to end on
-# small case files in tests/data/analytic/, with the expected reference.md numbers in the output.
+# small case files in tests/data/analytic/. Each checks the exit code and the output together
+# (bhadyn_cli_test, tests/cli/cli_test.cmake) and pins the numbers of docs/validation.md (reference
+# sections R1, R3, R4) as closed ranges: the printed precision of the reference, unless stated.
 set(analytic_data ${CMAKE_CURRENT_SOURCE_DIR}/data/analytic)
 
-function(bhadyn_analytic_cli name regex)
-  add_test(NAME cli_analytic_${name} COMMAND $<TARGET_FILE:bhadyn> ${ARGN})
-  set_tests_properties(cli_analytic_${name} PROPERTIES LABELS cli PASS_REGULAR_EXPRESSION "${regex}")
-endfunction()
-
-# Two-section string in air (reference 1.3): axial f1 = 0.2843 Hz, torsional f1 = 0.1491 Hz.
-bhadyn_analytic_cli(natfreq_json
-  "\"axial\": \\[[^]]*\"frequency_hz\": 0\\.2843[0-9]*.*\"damping\": \"undamped\".*\"status\": \"ok\".*\"torsional\": \\[[^]]*\"frequency_hz\": 0\\.1491"
-  natfreq ${analytic_data}/two_section_air.json --json -)
-bhadyn_analytic_cli(natfreq_text
-  "Axial natural frequencies \\(undamped\\).*0\\.2843.*Torsional natural frequencies.*0\\.1491.*Critical rotary speeds.*Status: ok"
-  natfreq ${analytic_data}/two_section_air.json --units si)
-bhadyn_analytic_cli(natfreq_bad_input
-  "error: analysis\\.natfreq\\.bit_axial_stiffness"
-  natfreq ${analytic_data}/bit_spring_missing_stiffness.json)
-# 5 in DP in a horizontal 8.5 in hole (reference 3.2): F_p = 156.7 kN, Chen helical 221.6 kN; at a
-# WOB of 200 kN the pipe is sinusoidally buckled.
-bhadyn_analytic_cli(buckling_json
-  "\"axial_force_n\": 200000\\.0.*\"helical_load_n\": 2216[0-9][0-9]\\.[0-9]*.*\"sinusoidal_load_n\": 1567[0-9][0-9]\\.[0-9]*.*\"state\": \"sinusoidal\""
-  buckling ${analytic_data}/horizontal_dp_mud.json --json -)
-bhadyn_analytic_cli(buckling_wob_option
-  "\"state\": \"helical\""
-  buckling ${analytic_data}/horizontal_dp_mud.json --wob "250 kN" --json -)
-# Heisig-Neubert (reference 4), confined added mass: 81.17 rpm at 0, 62.50 rpm at 100 kN.
-bhadyn_analytic_cli(snaking_json
-  "\"threshold_rpm\": 81\\.17[0-9]*,[^}]*\"wob_n\": 0\\.0.*\"threshold_rpm\": 62\\.50[0-9]*,[^}]*\"wob_n\": 100000\\.0"
-  snaking ${analytic_data}/horizontal_dp_mud.json --json -)
-bhadyn_analytic_cli(snaking_mass_option
-  "\"mass_model\": \"pipe_and_internal_mud\".*\"threshold_rpm\": 109\\.7[0-9]*"
-  snaking ${analytic_data}/horizontal_dp_mud.json --mass pipe_and_internal_mud --json -)
+# Two-section string in air (R1.3): axial f1 = 0.2843 Hz, torsional f1 = 0.1491 Hz (4 figures).
+bhadyn_cli_test(cli_analytic_natfreq_json 0
+  ARGS natfreq ${analytic_data}/two_section_air.json --json -
+  JSON status = ok damping = undamped
+       axial.0.frequency_hz 0.28425 0.28435 torsional.0.frequency_hz 0.14905 0.14915)
+bhadyn_cli_test(cli_analytic_natfreq_text 0
+  ARGS natfreq ${analytic_data}/two_section_air.json --units si
+  STDOUT "Axial natural frequencies \\(undamped\\).*0\\.2843.*Torsional natural frequencies.*0\\.1491.*Critical rotary speeds.*Status: ok")
+bhadyn_cli_test(cli_analytic_natfreq_bad_input 2
+  ARGS natfreq ${analytic_data}/bit_spring_missing_stiffness.json
+  STDERR "error: analysis\\.natfreq\\.bit_axial_stiffness")
+# 5 in DP in a horizontal 8.5 in hole (R3.2): F_p = 156.7 kN, Chen helical 221.6 kN; at a WOB of
+# 200 kN the pipe is sinusoidally buckled, at 250 kN helically.
+bhadyn_cli_test(cli_analytic_buckling_json 0
+  ARGS buckling ${analytic_data}/horizontal_dp_mud.json --json -
+  JSON status = ok sections.0.state = sinusoidal sections.0.axial_force_n 199999 200001
+       sections.0.sinusoidal_load_n 156650 156750 sections.0.helical_load_n 221550 221650)
+bhadyn_cli_test(cli_analytic_buckling_wob_option 0
+  ARGS buckling ${analytic_data}/horizontal_dp_mud.json --wob "250 kN" --json -
+  JSON sections.0.state = helical sections.0.axial_force_n 249999 250001)
+# Heisig-Neubert (R4), confined added mass: 81.17 rpm at 0, 62.50 rpm at 100 kN.
+bhadyn_cli_test(cli_analytic_snaking_json 0
+  ARGS snaking ${analytic_data}/horizontal_dp_mud.json --json -
+  JSON status = ok sections.0.points.0.wob_n 0 0 sections.0.points.0.threshold_rpm 81.165 81.175
+       sections.0.points.2.wob_n 99999 100001 sections.0.points.2.threshold_rpm 62.495 62.505)
+bhadyn_cli_test(cli_analytic_snaking_mass_option 0
+  ARGS snaking ${analytic_data}/horizontal_dp_mud.json --mass pipe_and_internal_mud --json -
+  JSON mass_model = pipe_and_internal_mud sections.0.points.0.threshold_rpm 109.65 109.75)
 # buckling --fe: the FE linearised buckling of the straight-hole model with the q/r foundation
-# reproduces the Dawson-Paslay load F_p = 156.7 kN (reference 3.1) within 1 % (155.1..158.3 kN).
-bhadyn_analytic_cli(buckling_fe_dawson_paslay
-  "\"fe\": {.*\"critical_wob_n\": 15[5-8][0-9][0-9][0-9]\\.[0-9]*.*\"status\": \"ok\""
-  buckling ${CMAKE_SOURCE_DIR}/tests/data/basic/horizontal_dp_foundation.json --fe --json -)
+# against Dawson-Paslay F_p = 156.7 kN (R3.1); tolerance as StraightHole.LongPipeBucklingMatches-
+# PaslayBogy (docs/validation.md, "Straight-hole model").
+bhadyn_cli_test(cli_analytic_buckling_fe_dawson_paslay 0
+  ARGS buckling ${CMAKE_SOURCE_DIR}/tests/data/basic/horizontal_dp_foundation.json --fe --json -
+  JSON fe.status = ok fe.critical_wob_n 155100 158300)

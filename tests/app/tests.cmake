@@ -1,22 +1,6 @@
 # CLI tests of `bhadyn check` and `bhadyn survey` (label cli): they run the real executable on
 # small files in tests/data and check the exit code and what is printed.
-set(bhadyn_cli_data ${CMAKE_CURRENT_SOURCE_DIR}/data)
-set(bhadyn_cli_driver ${CMAKE_CURRENT_SOURCE_DIR}/app/expect_run.cmake)
-
-# bhadyn_cli_test(NAME RC ARGS <args...> [STDOUT regex] [STDERR regex])
-function(bhadyn_cli_test name rc)
-  cmake_parse_arguments(ARG "" "STDOUT;STDERR" "ARGS" ${ARGN})
-  list(JOIN ARG_ARGS "|" args)
-  set(defs -DCOMMAND=$<TARGET_FILE:bhadyn>|${args} -DEXPECT_RC=${rc})
-  if(ARG_STDOUT)
-    list(APPEND defs "-DSTDOUT_REGEX=${ARG_STDOUT}")
-  endif()
-  if(ARG_STDERR)
-    list(APPEND defs "-DSTDERR_REGEX=${ARG_STDERR}")
-  endif()
-  add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} ${defs} -P ${bhadyn_cli_driver})
-  set_tests_properties(${name} PROPERTIES LABELS cli ENVIRONMENT BHADYN_TOOL_LIBRARY=${bhadyn_cli_data}/no_library)
-endfunction()
+# bhadyn_cli_test: tests/cli/cli_test.cmake (exit code and output checked together).
 
 bhadyn_cli_test(cli.check.small_case 0 ARGS check ${bhadyn_cli_data}/cli_small_case.json
                 STDOUT "mud_motor +6 3/4 in motor.*TVD at bit: +9151.1 ft.*OK: the case is valid")
@@ -58,7 +42,9 @@ bhadyn_cli_test(cli.lateral_map.forced_text 0 ARGS lateral-map
                 STDOUT "forced map \\(string rpm x wob\\): ok, 2 x 2 cells.*Max dynamic bending moment \\[ft.lbf\\], rows WOB \\[klbf\\], columns string rpm")
 bhadyn_cli_test(cli.lateral_map.forced_csv 0 ARGS lateral-map
                 ${PROJECT_SOURCE_DIR}/examples/motor-6.75in-near-vertical.json --forced
-                --rpm 60:120:60 --wob 40:80:40 --csv ${CMAKE_CURRENT_BINARY_DIR}/forced_map_cli_csv)
+                --rpm 60:120:60 --wob 40:80:40 --csv ${CMAKE_CURRENT_BINARY_DIR}/forced_map_cli_csv
+                FILES ${CMAKE_CURRENT_BINARY_DIR}/forced_map_cli_csv/forced_map.csv
+                      "WOB \\[klbf\\],String speed \\[rpm\\],Max dyn. bending moment \\[ft.lbf\\].*8\\.99[0-9]*,60\\.0+,[0-9.]+,[0-9.]+,[a-z]+.*17\\.98[0-9]*,120\\.0+,")
 bhadyn_cli_test(cli.lateral_map.forced_option_alone 2 ARGS lateral-map
                 ${PROJECT_SOURCE_DIR}/examples/motor-6.75in-near-vertical.json --threshold 3
                 STDERR "--threshold requires --forced")

@@ -51,25 +51,22 @@ add_test(NAME gui.headless.session COMMAND bash -c
          "rm -f ${gui_out}/session_headless.png && ${bhadyn_exe} gui --headless --size 1280x800 --script ${gui_out}/session_headless.txt && ${png_check_exe} ${gui_out}/session_headless.png 1280 800")
 add_test(NAME gui.window.xvfb_session COMMAND bash -c
          "rm -f ${gui_out}/session_window.png && ${xvfb_run} ${bhadyn_exe} gui --size 1280x800 --script ${gui_out}/session_window.txt && ${png_check_exe} ${gui_out}/session_window.png 1280 800")
-add_test(NAME gui.no_display COMMAND bash -c
-         "env -u DISPLAY -u WAYLAND_DISPLAY ${bhadyn_exe} gui ${gui_case} 2>&1; test $? -eq 1")
-set_tests_properties(gui.no_display PROPERTIES PASS_REGULAR_EXPRESSION "no display.*--headless --script")
-add_test(NAME gui.headless.failing_line COMMAND bash -c
-         "${bhadyn_exe} gui --headless --script ${gui_out}/failing_headless.txt 2>&1; test $? -eq 1")
-set_tests_properties(gui.headless.failing_line PROPERTIES
-                     PASS_REGULAR_EXPRESSION "line 4: click \"There is no such button\": no widget")
+# Exit code and message checked together (bhadyn_cli_test, tests/cli/cli_test.cmake).
+bhadyn_cli_test(gui.no_display 1 EXE env
+                ARGS -u DISPLAY -u WAYLAND_DISPLAY ${bhadyn_exe} gui ${gui_case}
+                OUTPUT "no display.*--headless --script" LABELS gui)
+bhadyn_cli_test(gui.headless.failing_line 1 ARGS gui --headless --script ${gui_out}/failing_headless.txt
+                OUTPUT "line 4: click \"There is no such button\": no widget" LABELS gui)
 foreach(plot well bha)
   add_test(NAME gui.render.${plot} COMMAND bash -c
            "${bhadyn_exe} render ${plot} ${gui_case} -o ${gui_out}/render_${plot}.png --size 1000x500 && ${png_check_exe} ${gui_out}/render_${plot}.png 1000 500")
 endforeach()
-add_test(NAME gui.render.unknown_plot COMMAND bash -c
-         "${bhadyn_exe} render no-such-plot ${gui_case} -o ${gui_out}/x.png 2>&1; test $? -eq 2")
-set_tests_properties(gui.render.unknown_plot PROPERTIES PASS_REGULAR_EXPRESSION
-                     "unknown plot 'no-such-plot': one of bha, well, mode-shapes, critical-speeds")
-set_tests_properties(gui.headless.session gui.window.xvfb_session gui.headless.failing_line
-                     gui.render.well gui.render.bha gui.render.unknown_plot PROPERTIES LABELS gui
+bhadyn_cli_test(gui.render.unknown_plot 2 ARGS render no-such-plot ${gui_case} -o ${gui_out}/x.png
+                OUTPUT "unknown plot 'no-such-plot': one of bha, well, mode-shapes, critical-speeds"
+                LABELS gui)
+set_tests_properties(gui.headless.session gui.window.xvfb_session gui.render.well gui.render.bha
+                     PROPERTIES LABELS gui
                      ENVIRONMENT BHADYN_TOOL_LIBRARY=${CMAKE_CURRENT_SOURCE_DIR}/data/no_library)
-set_tests_properties(gui.no_display PROPERTIES LABELS gui)
 
 # The main example (examples/rotary-pendulum-12in.json, with the real tool library): click
 # "Critical speeds" headless and in a window under Xvfb; the table drawn on screen must equal the
@@ -152,10 +149,8 @@ endforeach()
 # The forced map is over 10 min under the sanitizers; there the map builder and its plot are run
 # by ForcedPlots.MapCellsAreTheMapResult and ForcedCli.ForcedMapJson on coarser grids.
 set_property(TEST gui.render.example.forced-map APPEND PROPERTY LABELS slow)
-add_test(NAME gui.render.rpm_other_plot COMMAND bash -c
-         "${bhadyn_exe} render bha ${motor_case} -o ${gui_out}/x.png --rpm 100 2>&1; test $? -eq 2")
-set_tests_properties(gui.render.rpm_other_plot PROPERTIES LABELS gui ENVIRONMENT ${example_env}
-                     PASS_REGULAR_EXPRESSION "--rpm: only for the dynamic-bending-moment plot")
+bhadyn_cli_test(gui.render.rpm_other_plot 2 ARGS render bha ${motor_case} -o ${gui_out}/x.png --rpm 100
+                OUTPUT "--rpm: only for the dynamic-bending-moment plot" LABELS gui ENV ${example_env})
 # The gallery: every plot in one window, on the example (label slow: about a minute here, over
 # 10 min under the sanitizers, most of it the forced map of 21 statics solves) and on the
 # 4-component CLI case (the same GUI code in a few seconds, also under the sanitizers).

@@ -4,21 +4,30 @@ if(TARGET test_pro_validation)
   target_link_libraries(test_pro_validation PRIVATE bhadyn::io)
 endif()
 
+# CLI tests (bhadyn_cli_test, tests/cli/cli_test.cmake: exit code and output together) on the
+# shipped rotary pendulum example. The numbers are regression pins of the statics and modal
+# results at about 0.1 % (bit side force 1 %: it is the small difference of the contact and
+# weight terms and moves with the Newton tolerance); the physics of these models is validated
+# in tests/pro/*_validation.cpp (docs/validation.md, "3D-well statics" and "3D-well modal").
 set(_pro_example ${PROJECT_SOURCE_DIR}/examples/rotary-pendulum-12in.json)
-add_test(NAME cli.statics.text COMMAND bhadyn statics ${_pro_example})
-set_tests_properties(cli.statics.text PROPERTIES LABELS cli
-                     PASS_REGULAR_EXPRESSION "statics: ok.*Bit \\(force on the formation")
-add_test(NAME cli.statics.json COMMAND bhadyn statics ${_pro_example} --json -)
-set_tests_properties(cli.statics.json PROPERTIES LABELS cli
-                     PASS_REGULAR_EXPRESSION "\"side_force_n\".*\"tilt_deg\".*\"status\": \"ok\"")
-add_test(NAME cli.statics.csv
-         COMMAND bhadyn statics ${_pro_example} --csv ${CMAKE_CURRENT_BINARY_DIR}/pro_csv)
-set_tests_properties(cli.statics.csv PROPERTIES LABELS cli)
-add_test(NAME cli.modal.json COMMAND bhadyn modal ${_pro_example} --json -)
-set_tests_properties(cli.modal.json PROPERTIES LABELS cli
-                     PASS_REGULAR_EXPRESSION "\"critical_speeds\".*\"modes\".*\"frequency_hz\".*\"kind\".*\"shape\".*\"status\": \"ok\"")
-add_test(NAME cli.statics.missing_case COMMAND bhadyn statics ${PROJECT_SOURCE_DIR}/no-such-case.json)
-set_tests_properties(cli.statics.missing_case PROPERTIES LABELS cli WILL_FAIL TRUE)
+set(_pro_env BHADYN_TOOL_LIBRARY=${PROJECT_SOURCE_DIR}/tool_library)
+bhadyn_cli_test(cli.statics.text 0 ARGS statics ${_pro_example} ENV ${_pro_env}
+                STDOUT "statics: ok.*Bit \\(force on the formation")
+bhadyn_cli_test(cli.statics.json 0 ARGS statics ${_pro_example} --json - ENV ${_pro_env}
+                JSON status = ok bit.side_force_n 129.2 131.8 bit.tilt_deg 0.01921 0.01940
+                     hook_load_n 236240 236710)
+bhadyn_cli_test(cli.statics.csv 0 ARGS statics ${_pro_example} --csv ${CMAKE_CURRENT_BINARY_DIR}/pro_csv
+                ENV ${_pro_env}
+                FILES ${CMAKE_CURRENT_BINARY_DIR}/pro_csv/statics_bit.csv
+                      "Side force HS \\[klbf\\].*-0\\.029[0-9]*,"
+                      ${CMAKE_CURRENT_BINARY_DIR}/pro_csv/statics_nodes.csv
+                      "Distance from bit \\[ft\\],MD \\[ft\\].*0,8500\\.0000,")
+bhadyn_cli_test(cli.modal.json 0 ARGS modal ${_pro_example} --json - ENV ${_pro_env}
+                JSON status = ok statics.status = ok modes.0.kind = lateral
+                     modes.0.frequency_hz 0.16268 0.16300 critical_speeds.0.multiple 1 1
+                     critical_speeds.0.rpm 9.760 9.780)
+bhadyn_cli_test(cli.statics.missing_case 2 ARGS statics ${PROJECT_SOURCE_DIR}/no-such-case.json
+                STDERR "no-such-case.json: cannot open")
 
 # Benchmark (not a test): build with `ninja bench_pro_statics`, run ./bench_pro_statics.
 add_executable(bench_pro_statics EXCLUDE_FROM_ALL ${PROJECT_SOURCE_DIR}/tools/bench/pro_statics_bench.cpp)
