@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <utility>
 
@@ -100,6 +101,8 @@ SolveReport NewmarkIntegrator::step(SecondOrderSystem& system, IntegratorState& 
   const Eigen::VectorXd load = system.applied_load(state.time + (1.0 - af) * dt);
   const Eigen::VectorXd old_part = am * (mass * state.a) + af * state.force - load;
   const StepKinematics kin(scheme_, state, dt);
+  const double inertia_coefficient =
+      (1.0 - am) * mass.diagonal().cwiseAbs().maxCoeff() / (scheme_.beta * dt * dt);  // [N/m]
 
   if (factor_step_ != dt)
     factor_step_ = 0.0;  // the kept factorisation belongs to another step size
@@ -108,7 +111,6 @@ SolveReport NewmarkIntegrator::step(SecondOrderSystem& system, IntegratorState& 
   ForceEvaluation f;
   SolveReport report;
   double first_residual = 0.0, previous_residual = 0.0, correction = 0.0;
-  bool fresh_factor = false;
   std::ostringstream why;
 
   for (int iteration = 0;; ++iteration) {
@@ -124,10 +126,14 @@ SolveReport NewmarkIntegrator::step(SecondOrderSystem& system, IntegratorState& 
     const double r = inf_norm(residual);
     const double scale =
         std::max({inf_norm(load), inf_norm(f.force), inf_norm(state.force), inf_norm(inertia)});
+    // Round-off floor of the inertia term: M (u+ - u~) / (beta dt^2) cannot resolve |r| below
+    // about eps M |u| / (beta dt^2), which exceeds the relative tolerance at small steps.
+    const double roundoff = 16.0 * std::numeric_limits<double>::epsilon() * inertia_coefficient *
+                            std::max(inf_norm(u_new), inf_norm(kin.u_tilde));
     report.history.push_back({iteration, 1.0, r, correction});
     report.last_residual = r;
     if (iteration == 0) first_residual = r;
-    if (r <= newton_.residual_tolerance * scale) {
+    if (r <= std::max(newton_.residual_tolerance * scale, roundoff)) {
       state.time = t_new;
       state.u = std::move(u_new);
       state.v = std::move(v_new);
@@ -140,14 +146,12 @@ SolveReport NewmarkIntegrator::step(SecondOrderSystem& system, IntegratorState& 
       break;
     }
     if (iteration >= newton_.max_iterations) {
-      why << "no convergence in " << newton_.max_iterations << " iterations";
+      why << "iteration limit reached";
       break;
     }
     // Poor contraction with a kept factorisation: refactorise at this iterate.
-    if (iteration > 0 && factor_step_ != 0.0 && !fresh_factor &&
-        r > newton_.contraction_limit * previous_residual)
+    if (iteration > 0 && factor_step_ != 0.0 && r > newton_.contraction_limit * previous_residual)
       factor_step_ = 0.0;
-    fresh_factor = false;
     if (factor_step_ == 0.0) {
       if (!want_tangent) {
         ++statistics_.force_evaluations;
@@ -159,7 +163,6 @@ SolveReport NewmarkIntegrator::step(SecondOrderSystem& system, IntegratorState& 
         why << "effective tangent singular (" << factored.message << ")";
         break;
       }
-      fresh_factor = true;
     }
     const Eigen::VectorXd du = factor_.solve(-residual);
     correction = inf_norm(du);
@@ -175,7 +178,7 @@ SolveReport NewmarkIntegrator::step(SecondOrderSystem& system, IntegratorState& 
   std::ostringstream m;
   m << "time step from t = " << state.time << " s to " << t_new << " s (dt = " << dt
     << " s) failed: " << why.str() << " after " << report.history.size() - 1
-    << " iterations, last residual " << report.last_residual << " N";
+    << " Newton iterations, last residual " << report.last_residual << " N";
   report.message = m.str();
   return report;
 }
