@@ -41,3 +41,13 @@ endif()
 if(BHADYN_BUILD_TESTS)
   find_package(GTest REQUIRED)
 endif()
+
+# LAPACK through LAPACKE (Debian 12: liblapacke-dev, which pulls liblapack and libblas): the
+# forced solver's complex banded LU (zgbtrf / zgbtrs). Used by the pro layer only.
+find_path(LAPACKE_INCLUDE_DIR lapacke.h REQUIRED)
+find_library(LAPACKE_LIBRARY lapacke REQUIRED)
+find_library(LAPACK_LIBRARY lapack REQUIRED)
+find_library(BLAS_LIBRARY blas REQUIRED)
+add_library(bhadyn::lapacke INTERFACE IMPORTED)
+target_include_directories(bhadyn::lapacke INTERFACE ${LAPACKE_INCLUDE_DIR})
+target_link_libraries(bhadyn::lapacke INTERFACE ${LAPACKE_LIBRARY} ${LAPACK_LIBRARY} ${BLAS_LIBRARY})

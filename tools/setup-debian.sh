@@ -9,6 +9,8 @@ packages=(
   build-essential cmake ninja-build pkg-config git clang-format
   # numerics: Eigen, SuiteSparse (CHOLMOD), Spectra
   libeigen3-dev libsuitesparse-dev libspectra-dev
+  # LAPACK through its C interface (the forced solver's complex banded LU, zgbtrf / zgbtrs)
+  liblapacke-dev
   # file formats and CLI
   nlohmann-json3-dev libcli11-dev
   # rendering and GUI: OSMesa, OpenGL (+ Mesa's software DRI driver for the Xvfb window tests),

@@ -5,12 +5,18 @@
 
 #include "bhadyn/model/error.hpp"
 
+// LAPACKE's complex type is std::complex<double> (layout-compatible with Fortran's COMPLEX*16).
+#define lapack_complex_float std::complex<float>
+#define lapack_complex_double std::complex<double>
+#include <lapacke.h>
+
 namespace bhadyn::pro {
 
 namespace {
 
 constexpr Complex kI(0.0, 1.0);
 constexpr int kMaxBand = 200;  // wider bands use the general sparse LU
+static_assert(sizeof(lapack_int) == sizeof(int), "LAPACKE with 32-bit integers (LP64)");
 
 ComplexSparse to_complex(const fem::SparseMatrix& a) {
   return a.cast<Complex>();
@@ -117,116 +123,48 @@ HarmonicSolver::HarmonicSolver(const fem::SparseMatrix& stiffness, const fem::Sp
   }
   banded_ = allow_banded && kl_ <= kMaxBand && ku_ <= kMaxBand;
   if (banded_) {
-    width_ = 2 * kl_ + ku_ + 1;
+    ldab_ = 2 * kl_ + ku_ + 1;
     band_index_.reserve(pattern_.nonZeros());
     for (int c = 0; c < pattern_.outerSize(); ++c) {
       for (ComplexSparse::InnerIterator it(pattern_, c); it; ++it) {
         const int r = static_cast<int>(it.row());
-        band_index_.push_back(r * width_ + (c - r) + kl_);
+        band_index_.push_back(kl_ + ku_ + r - c + c * ldab_);
       }
     }
-    band_.assign(static_cast<std::size_t>(nf) * width_, Complex(0.0));
+    band_.assign(static_cast<std::size_t>(nf) * ldab_, Complex(0.0));
     pivots_.assign(nf, 0);
   }
 }
 
-namespace {
-// c -= l * a without the NaN/Inf recovery of the library complex product (operands are finite).
-inline void sub_mul(Complex& c, Complex l, Complex a) {
-  c = Complex(c.real() - (l.real() * a.real() - l.imag() * a.imag()),
-              c.imag() - (l.real() * a.imag() + l.imag() * a.real()));
-}
-}  // namespace
-
 bool HarmonicSolver::band_factor(std::string& message) {
-  // Real and imaginary parts in separate arrays so that the row update vectorises.
   const int n = static_cast<int>(free_.size());
-  const int kl = kl_;
-  const int w = width_;
-  re_.resize(band_.size());
-  im_.resize(band_.size());
   double scale = 0.0;
-  for (std::size_t z = 0; z < band_.size(); ++z) {
-    re_[z] = band_[z].real();
-    im_[z] = band_[z].imag();
-    scale = std::max(scale, std::abs(re_[z]) + std::abs(im_[z]));
-  }
-  auto idx = [&](int i, int j) { return static_cast<std::size_t>(i) * w + j - i + kl; };
+  for (const Complex& v : band_)
+    scale = std::max(scale, std::abs(v.real()) + std::abs(v.imag()));
+  const lapack_int info =
+      LAPACKE_zgbtrf_work(LAPACK_COL_MAJOR, n, n, kl_, ku_, band_.data(), ldab_, pivots_.data());
+  BHADYN_ASSERT(info >= 0, "zgbtrf: illegal argument " << -info);
+  // A pivot below 1e-14 of the largest entry of A: singular to working precision (zgbtrf itself
+  // only reports an exactly zero pivot, info > 0).
   for (int k = 0; k < n; ++k) {
-    const int last_row = std::min(n - 1, k + kl);
-    const int last_col = std::min(n - 1, k + ku_ + kl);
-    int p = k;
-    double best = -1.0;
-    for (int i = k; i <= last_row; ++i) {
-      const std::size_t z = idx(i, k);
-      const double v = re_[z] * re_[z] + im_[z] * im_[z];
-      if (v > best) {
-        best = v;
-        p = i;
-      }
-    }
-    pivots_[k] = p;
-    // A pivot below 1e-14 of the largest entry: singular to working precision.
-    if (!std::isfinite(best) || !(std::sqrt(best) > 1e-14 * scale)) {
+    const Complex d =
+        band_[static_cast<std::size_t>(kl_ + ku_) + static_cast<std::size_t>(k) * ldab_];
+    const double mag = std::abs(d.real()) + std::abs(d.imag());
+    if (info > 0 || !std::isfinite(mag) || !(mag > 1e-14 * scale)) {
       std::ostringstream os;
-      os << "zero pivot at unknown " << k << " of " << n;
+      os << "zero pivot at unknown " << (info > 0 ? info - 1 : k) << " of " << n;
       message = os.str();
       return false;
     }
-    if (p != k) {
-      for (int j = k; j <= last_col; ++j) {
-        std::swap(re_[idx(k, j)], re_[idx(p, j)]);
-        std::swap(im_[idx(k, j)], im_[idx(p, j)]);
-      }
-    }
-    const std::size_t zk = idx(k, k);
-    const double d = re_[zk] * re_[zk] + im_[zk] * im_[zk];
-    const double inv_re = re_[zk] / d;
-    const double inv_im = -im_[zk] / d;
-    const int len = last_col - k;
-    const double* rk_re = &re_[zk + 1];
-    const double* rk_im = &im_[zk + 1];
-    for (int i = k + 1; i <= last_row; ++i) {
-      const std::size_t zi = idx(i, k);
-      const double a = re_[zi];
-      const double b = im_[zi];
-      if (a == 0.0 && b == 0.0) continue;
-      const double lr = a * inv_re - b * inv_im;
-      const double li = a * inv_im + b * inv_re;
-      re_[zi] = lr;
-      im_[zi] = li;
-      double* ri_re = &re_[zi + 1];
-      double* ri_im = &im_[zi + 1];
-      for (int j = 0; j < len; ++j) {
-        ri_re[j] -= lr * rk_re[j] - li * rk_im[j];
-        ri_im[j] -= lr * rk_im[j] + li * rk_re[j];
-      }
-    }
   }
-  for (std::size_t z = 0; z < band_.size(); ++z)
-    band_[z] = Complex(re_[z], im_[z]);
   return true;
 }
 
 void HarmonicSolver::band_solve(Eigen::VectorXcd& b) const {
   const int n = static_cast<int>(free_.size());
-  const int kl = kl_;
-  const int w = width_;
-  auto at = [&](int i, int j) { return band_[static_cast<std::size_t>(i) * w + j - i + kl]; };
-  for (int k = 0; k < n; ++k) {
-    if (pivots_[k] != k) std::swap(b(k), b(pivots_[k]));
-    const Complex bk = b(k);
-    const int last_row = std::min(n - 1, k + kl);
-    for (int i = k + 1; i <= last_row; ++i)
-      sub_mul(b(i), at(i, k), bk);
-  }
-  for (int k = n - 1; k >= 0; --k) {
-    Complex s = b(k);
-    const int last_col = std::min(n - 1, k + ku_ + kl);
-    for (int j = k + 1; j <= last_col; ++j)
-      sub_mul(s, at(k, j), b(j));
-    b(k) = s / at(k, k);
-  }
+  const lapack_int info = LAPACKE_zgbtrs_work(LAPACK_COL_MAJOR, 'N', n, kl_, ku_, 1, band_.data(),
+                                              ldab_, pivots_.data(), b.data(), n);
+  BHADYN_ASSERT(info == 0, "zgbtrs: illegal argument " << -info);
 }
 
 ComplexSparse HarmonicSolver::on_pattern(const ComplexSparse& a) const {

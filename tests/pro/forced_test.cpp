@@ -246,8 +246,8 @@ TEST(ForcedLinearity, ClearanceAndContactForceAreReportedApart) {
   }
 }
 
-// The banded LU (default for a string) and Eigen's SparseLU give the same solution, with and
-// without the rotating-damping asymmetry, and a prescribed DOF.
+// The banded LU (LAPACK, default for a string) and Eigen's SparseLU give the same solution, with
+// and without the rotating-damping asymmetry, and a prescribed DOF.
 TEST(ForcedSolver, BandedAndSparseLuAgree) {
   model::Study s = test::collar_span_study(30.0);
   s.wellbore.survey = {{0, 0, 0}, {1000, 0, 0}, {2500, 40 * units::kDegree, 60 * units::kDegree}};
@@ -276,7 +276,9 @@ TEST(ForcedSolver, BandedAndSparseLuAgree) {
       Eigen::VectorXcd ub, ug;
       ASSERT_TRUE(banded.solve(load, 10.0, ub).ok());
       ASSERT_TRUE(general.solve(load, 10.0, ug).ok());
-      EXPECT_LT((ub - ug).norm(), 1e-9 * ug.norm()) << "omega " << w;
+      // Round-off: LAPACK zgbtrf / zgbtrs against Eigen's SparseLU differ by up to 8e-12
+      // (measured; a condition number of A near 1e4 times the pivot growth of two orderings).
+      EXPECT_LT((ub - ug).norm(), 1e-10 * ug.norm()) << "omega " << w;
     }
   }
 }

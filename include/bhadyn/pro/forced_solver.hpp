@@ -13,12 +13,12 @@
 // the real 2n x 2n block form would be symmetric indefinite and needs pivoting. An LU with
 // partial pivoting is the robust choice. A string is a chain: with the nodes numbered bit first the
 // free DOFs of A have a bandwidth of at most 11 (two 6-DOF nodes per element), so the default is a
-// BANDED LU with partial pivoting (LAPACK gbtrf's algorithm, n (kl)(kl + ku) operations, no
-// allocation per point): measured 4-5x faster than Eigen::SparseLU (COLAMD) on the 120 m
-// benchmark, whose per-point cost was dominated by SparseLU's symbolic DFS and allocations. A
-// matrix with a wider band (not a chain) falls back to Eigen::SparseLU<complex>, whose
-// analyzePattern then runs once. Either way every term is stored on ONE union sparsity pattern, the
-// "symbolic" work (pattern union, bandwidth, band index map or SparseLU analysis) is done once per
+// BANDED LU with partial pivoting: LAPACK zgbtrf / zgbtrs through LAPACKE (column-major band
+// storage, no allocation per point; docs/performance.md compares it with the hand-written banded
+// LU it replaced). A matrix with a wider band (not a chain) falls back to
+// Eigen::SparseLU<complex>, whose analyzePattern then runs once. Either way every term is stored
+// on ONE union sparsity pattern, the "symbolic" work (pattern union, bandwidth, band index map or
+// SparseLU analysis) is done once per
 // model, and each sweep point costs one assembly of value arrays, one numeric factorisation and
 // one solve.
 
@@ -75,16 +75,15 @@ class HarmonicSolver {
   // Columns of the prescribed DOF (full terms, restricted to the free rows).
   Eigen::VectorXcd pk_, pm_, pcv_, pcs_, phm_, php_;
   ComplexSparse a_;
-  // Banded LU (row-major band, entry (i, j) at band_[i * width_ + j - i + kl_], j - i in
-  // [-kl, ku + kl]: the upper band grows by kl with the row interchanges).
+  // Banded LU: LAPACK band storage (column-major, leading dimension ldab = 2 kl + ku + 1, entry
+  // (i, j) at band_[kl + ku + i - j + j ldab]; the top kl rows hold the fill of the pivoting).
   bool banded_ = false;
   int kl_ = 0;
   int ku_ = 0;
-  int width_ = 0;
+  int ldab_ = 0;
   std::vector<int> band_index_;  // nonzero of a_ -> band position
   std::vector<Complex> band_;
-  std::vector<double> re_, im_;  // factorisation work arrays (split complex)
-  std::vector<int> pivots_;
+  std::vector<int> pivots_;  // LAPACK's ipiv (1-based)
   bool band_factor(std::string& message);
   void band_solve(Eigen::VectorXcd& b) const;
   // General path.
