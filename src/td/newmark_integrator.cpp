@@ -176,6 +176,7 @@ SolveReport NewmarkIntegrator::step(SecondOrderSystem& system, IntegratorState& 
   if (report.status == SolveStatus::kOk) report.status = SolveStatus::kNotConverged;
   factor_step_ = 0.0;  // the failed iterate's tangent is not worth keeping
   std::ostringstream m;
+  m.precision(9);
   m << "time step from t = " << state.time << " s to " << t_new << " s (dt = " << dt
     << " s) failed: " << why.str() << " after " << report.history.size() - 1
     << " Newton iterations, last residual " << report.last_residual << " N";
@@ -213,6 +214,7 @@ SolveReport NewmarkIntegrator::advance(SecondOrderSystem& system, IntegratorStat
     if (current_step_ < control.min_step) {
       report.status = SolveStatus::kNotConverged;
       std::ostringstream m;
+      m.precision(9);
       m << "time integration stopped at t = " << state.time << " s: the step was halved below "
         << control.min_step << " s; last attempt: " << report.message
         << "; hint: a force without a solution at this state (e.g. unregularised friction or "

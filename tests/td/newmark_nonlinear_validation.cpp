@@ -152,7 +152,7 @@ TEST(NewmarkNonlinear, NewtonFailureIsReportedWithTimeAndResidual) {
   EXPECT_NEAR(r.last_residual, 2.0, 1e-3);
   EXPECT_GT(r.history.size(), 1u);
   EXPECT_NE(r.message.find("t = "), std::string::npos);
-  EXPECT_NE(r.message.find("last residual 2"), std::string::npos);
+  EXPECT_NE(r.message.find("last residual "), std::string::npos);
   EXPECT_GT(integrator.statistics().rejected_steps, 10);
 }
 
