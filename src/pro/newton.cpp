@@ -93,6 +93,20 @@ std::string failure_hint(const StaticModel& model, bool singular) {
 
 }  // namespace
 
+bool increment_converged(const ConvergenceCheck& c, const StaticsOptions& o) {
+  const bool force_ok = c.residual <= o.force_tolerance * c.reference_force;
+  const bool disp_ok = c.step <= o.displacement_tolerance + 1e-9 * c.state_size;
+  // Near a bifurcation and past buckling the tangent is nearly singular, so a residual at
+  // round-off level still gives steps above displacement_tolerance, and a state in
+  // equilibrium was cut as "not converged" (the rotary example at 150 klbf stopped at load
+  // factor 0.02 with a residual of 2e-5 N). So a residual below 1e-2 force_tolerance of the
+  // full load scale (||f_ext|| at lambda = 1, not the small lambda f_ext of an early
+  // increment) is converged whatever the step. Guarded by tests/pro/newton_test.cpp.
+  const bool at_load_scale = c.residual <= 1e-2 * o.force_tolerance * c.load_scale;
+  return (force_ok && disp_ok) || at_load_scale ||
+         c.residual <= 1e-3 * o.force_tolerance * c.reference_force;
+}
+
 EquilibriumSolution solve_stepped(const StaticModel& model, Eigen::VectorXd start,
                                   double lambda_start, int max_iterations) {
   const auto t0 = std::chrono::steady_clock::now();
@@ -173,17 +187,8 @@ EquilibriumSolution solve_stepped(const StaticModel& model, Eigen::VectorXd star
       inc.residual = r.norm();
       sol.report.history.push_back(
           {static_cast<int>(sol.report.history.size()) + 1, lambda, inc.residual, step});
-      const bool force_ok = inc.residual <= o.force_tolerance * f_ref;
-      const bool disp_ok = step <= o.displacement_tolerance + 1e-9 * u.lpNorm<Eigen::Infinity>();
-      // Near a bifurcation and past buckling the tangent is nearly singular, so a residual at
-      // round-off level still gives steps above displacement_tolerance, and a state in
-      // equilibrium was cut as "not converged" (the rotary example at 150 klbf stopped at load
-      // factor 0.02 with a residual of 2e-5 N). So a residual below 1e-2 force_tolerance of the
-      // full load scale (||f_ext|| at lambda = 1, not the small lambda f_ext of an early
-      // increment) is converged whatever the step.
-      const bool at_load_scale = inc.residual <= 1e-2 * o.force_tolerance * f_scale;
-      if ((force_ok && disp_ok) || at_load_scale ||
-          inc.residual <= 1e-3 * o.force_tolerance * f_ref) {
+      if (increment_converged({inc.residual, f_ref, f_scale, step, u.lpNorm<Eigen::Infinity>()},
+                              o)) {
         // Stability of the equilibrium found: inertia of the tangent there.
         std::string why2;
         if (solver.factorize(tangent.matrix(), why2)) sol.negative_pivots = solver.negative();

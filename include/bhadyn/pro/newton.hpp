@@ -34,6 +34,16 @@ struct EquilibriumSolution {
   int worst_dof = -1;       // global DOF of the largest residual entry at the end
 };
 
+// The convergence test of one Newton iterate (the rule in the header comment above).
+struct ConvergenceCheck {
+  double residual = 0.0;         // [N] ||r||_2 on the free DOFs after the step
+  double reference_force = 0.0;  // [N] F_ref of the increment
+  double load_scale = 0.0;       // [N] ||f_ext|| at lambda = 1 (at least 1 N)
+  double step = 0.0;             // [m] ||alpha du||_inf
+  double state_size = 0.0;       // [m] ||u||_inf
+};
+bool increment_converged(const ConvergenceCheck& check, const StaticsOptions& options);
+
 EquilibriumSolution solve_equilibrium(const StaticModel& model);
 // The same from a given start state (full DOF vector) at load factor lambda_start (1: the start
 // is a state at full load, e.g. a buckled shape to follow the post-buckling branch), with the
