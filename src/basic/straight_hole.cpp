@@ -54,6 +54,27 @@ double string_length(const model::Study& study) {
   return model::layout_string(study.bha, study.drill_string, model::bit_depth(study)).total_length;
 }
 
+// Blades and bends above the model top (a model_length shorter than the string) are outside this
+// model: never silently (docs/file-format.md "Checks after reading").
+void note_features_above_the_top(const model::Study& study, StraightHoleModel& out) {
+  const model::StringLayout layout =
+      model::layout_string(study.bha, study.drill_string, model::bit_depth(study));
+  const double top = out.mesh.length() + model::kFeatureMergeDistance;
+  int blades = 0, bends = 0;
+  for (const model::PlacedComponent& p : layout.placed) {
+    for (const model::Blade& b : p.component->blades) {
+      if (p.bottom + b.position > top) ++blades;
+    }
+    if (p.component->bend && p.bottom + p.component->bend->position > top) ++bends;
+  }
+  if (blades + bends == 0) return;
+  std::ostringstream os;
+  os << blades << " blade set(s) and " << bends << " bend(s) lie above the model top at "
+     << std::setprecision(4) << out.mesh.length()
+     << " m from the bit and are not in this model (analysis.modal.model_length)";
+  out.notes.push_back(os.str());
+}
+
 }  // namespace
 
 double tangency_length(double ei, double clearance, double lateral_weight) {
@@ -135,6 +156,7 @@ StraightHoleModel build_straight_hole(const model::Study& study,
       }
     }
   }
+  note_features_above_the_top(study, out);
   const fem::Mesh& mesh = out.mesh;
   const int ne = mesh.element_count();
   const int nn = mesh.node_count();

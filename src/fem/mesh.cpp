@@ -13,13 +13,14 @@ namespace bhadyn::fem {
 namespace {
 
 // Key points closer than this are merged (a blade centre 0.3 mm from a joint is the joint).
-constexpr double kMergeTolerance = 1e-3;  // [m]
+constexpr double kMergeTolerance = model::kFeatureMergeDistance;  // [m]
 
 struct KeyPoint {
   double s = 0.0;  // [m] distance from bit
   unsigned flags = kNodeNone;
   int component = 0;
   int blade = -1;
+  int bend_component = -1;
 };
 
 model::Component with_tool_joint_mass(model::Component c) {
@@ -127,7 +128,10 @@ Mesh discretise(const model::Study& study, const MeshOptions& options) {
     const model::Component& c = mc.component;
     keys.push_back(
         {mc.bottom, ci == 0 ? unsigned(kNodeBit) : unsigned(kNodeComponentBoundary), ci});
-    auto inside = [&](double local) { return mc.bottom + local < mc.top - kMergeTolerance; };
+    // A feature anywhere on the component, its two ends included (a blade or bend at the top
+    // end belongs to the boundary node shared with the component above, or to the model top);
+    // only what lies above the model top (a component clipped by it) is left out.
+    auto inside = [&](double local) { return mc.bottom + local <= mc.top + kMergeTolerance; };
     for (std::size_t b = 0; b < c.blades.size(); ++b) {
       if (inside(c.blades[b].position)) {
         keys.push_back(
@@ -135,7 +139,7 @@ Mesh discretise(const model::Study& study, const MeshOptions& options) {
       }
     }
     if (c.bend && inside(c.bend->position))
-      keys.push_back({mc.bottom + c.bend->position, kNodeBend, ci});
+      keys.push_back({mc.bottom + c.bend->position, kNodeBend, ci, -1, ci});
     for (double sp : c.sensor_positions) {
       if (inside(sp)) keys.push_back({mc.bottom + sp, kNodeSensor, ci});
     }
@@ -159,6 +163,7 @@ Mesh discretise(const model::Study& study, const MeshOptions& options) {
         m.blade = k.blade;
         m.component = k.component;
       }
+      if (k.bend_component >= 0) m.bend_component = k.bend_component;
       // The model top keeps its exact position.
       if (k.flags & kNodeModelTop) m.s = k.s;
       continue;
@@ -179,6 +184,7 @@ Mesh discretise(const model::Study& study, const MeshOptions& options) {
     n.distance_from_bit = merged[k].s;
     n.flags = merged[k].flags;
     n.blade = merged[k].blade;
+    n.bend_component = merged[k].bend_component;
     n.component = component_at(merged[k].s - 0.5 * kMergeTolerance);
     if (merged[k].blade >= 0) n.component = merged[k].component;
     if (k == 0) n.component = 0;

@@ -1,5 +1,6 @@
 #include "bhadyn/model/study.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <string>
@@ -90,6 +91,35 @@ void validate_component(const Component& c, const std::string& path) {
   }
 }
 
+// Stretches of MD between surface (or the first section) and the bit that no hole section
+// covers: the wall is missing there for contact, the q/r foundation and the screens.
+std::vector<std::string> hole_gaps(const Wellbore& well, double bit_md) {
+  std::vector<const HoleSection*> sorted;
+  for (const HoleSection& h : well.hole_sections)
+    sorted.push_back(&h);
+  std::sort(sorted.begin(), sorted.end(),
+            [](const HoleSection* a, const HoleSection* b) { return a->md_top < b->md_top; });
+  std::vector<std::string> out;
+  if (sorted.empty()) return out;
+  double covered = sorted.front()->md_bottom;
+  for (std::size_t i = 1; i < sorted.size() && covered < bit_md; ++i) {
+    if (sorted[i]->md_top > covered + kFeatureMergeDistance) {
+      std::ostringstream os;
+      os << "no hole section covers MD " << covered << " to " << std::min(sorted[i]->md_top, bit_md)
+         << " m; wall contact is ignored there";
+      out.push_back(os.str());
+    }
+    covered = std::max(covered, sorted[i]->md_bottom);
+  }
+  if (covered < bit_md - kFeatureMergeDistance) {
+    std::ostringstream os;
+    os << "no hole section covers MD " << covered << " to the bit at " << bit_md
+       << " m; wall contact is ignored there";
+    out.push_back(os.str());
+  }
+  return out;
+}
+
 }  // namespace
 
 double bit_depth(const Study& study) {
@@ -123,11 +153,23 @@ void validate(const Study& study) {
 
   const double depth = bit_depth(study);
   double distance = 0.0;
+  // Two bends on one point (the top of one component, the bottom of the next) would share one
+  // mesh node, which carries one kink: ask for one bend instead of dropping the other.
+  double last_bend = -1.0;  // [m] distance from bit of the previous bend point
+  std::string last_bend_path;
   const auto check_string = [&](const std::vector<Component>& list, const std::string& key) {
     for (std::size_t i = 0; i < list.size(); ++i) {
       const Component& c = list[i];
       const std::string path = key + "[" + std::to_string(i) + "]";
       validate_component(c, path);
+      if (c.bend) {
+        const double s = distance + c.bend->position;
+        require(last_bend < 0.0 || s - last_bend >= kFeatureMergeDistance, path + ".bend.position",
+                "this bend is on the same point as the bend of " + last_bend_path +
+                    "; give one bend with the combined angle and toolface");
+        last_bend = s;
+        last_bend_path = path;
+      }
       // Compare every wall-touching diameter with the hole where the component sits.
       for (const double s : {distance, distance + 0.5 * c.length, distance + c.length}) {
         const HoleSection* h = hole_section_at(study.wellbore, depth - s);
@@ -139,6 +181,10 @@ void validate(const Study& study) {
         }
         require(c.od <= h->diameter + 1e-9, path + ".od",
                 inches(c.od) + " is larger than the hole, " + inches(h->diameter));
+        if (c.tool_joint) {
+          require(c.tool_joint->od <= h->diameter + 1e-9, path + ".tool_joint.od",
+                  inches(c.tool_joint->od) + " is larger than the hole, " + inches(h->diameter));
+        }
       }
       distance += c.length;
     }
@@ -169,6 +215,8 @@ std::vector<std::string> warnings(const Study& study) {
     }
     distance += c.length;
   }
+  for (const std::string& gap : hole_gaps(study.wellbore, depth))
+    out.push_back(gap);
   return out;
 }
 

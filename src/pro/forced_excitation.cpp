@@ -94,12 +94,12 @@ ExcitationSources find_excitation_sources(const StaticModel& model, const Forced
     }
   }
   if (options.bend) {
-    // Same bend lookup as the static model: the node's component, or the one above at a boundary.
+    // Same bend lookup as the static model: the component the mesh names for the bend node.
     for (int i = 0; i < mesh.node_count(); ++i) {
       const fem::Node& n = mesh.nodes[i];
       if (!n.has(fem::kNodeBend) || i >= mesh.element_count()) continue;
-      const fem::MeshComponent* mc = &mesh.components[n.component];
-      if (!mc->component.bend) mc = &mesh.components[mesh.elements[i].component];
+      if (n.bend_component < 0) continue;
+      const fem::MeshComponent* mc = &mesh.components[n.bend_component];
       if (!mc->component.bend) continue;
       src.bends.push_back({i, i, mc->component.bend->angle, mc->component.bend->toolface,
                            at_text("bend of", mc->name, n.distance_from_bit)});

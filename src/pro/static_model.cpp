@@ -66,11 +66,9 @@ void StaticModel::build_bends() {
   for (int i = 0; i < mesh_.node_count(); ++i) {
     const fem::Node& n = mesh_.nodes[i];
     if (!n.has(fem::kNodeBend) || i >= mesh_.element_count()) continue;
-    // The bend belongs to the component the node lies in, or to the one above at a boundary.
-    const model::Component* c = &mesh_.components[n.component].component;
-    if (!c->bend && i < mesh_.element_count()) {
-      c = &mesh_.components[mesh_.elements[i].component].component;
-    }
+    // The mesh names the component whose bend this is (fem::Node::bend_component).
+    if (n.bend_component < 0) continue;
+    const model::Component* c = &mesh_.components[n.bend_component].component;
     if (!c->bend) continue;
     const double a = c->bend->angle;
     const double tf = c->bend->toolface;

@@ -43,6 +43,9 @@ struct Node {
                                // lower one at a boundary; the top component for the model top)
   unsigned flags = kNodeNone;  // NodeFlag bits
   int blade = -1;              // for kNodeBladeCentre: index into that component's `blades`
+  // For kNodeBend: index into Mesh::components of the component whose bend this is (a bend at the
+  // top end of a component shares the joint node with the component above, and with its blade).
+  int bend_component = -1;
   // [m] radius of the part that can touch the wall at this node: the largest of the adjacent
   // elements' contact radii and of any blade set whose axial extent covers the node (blade OD/2).
   double contact_radius = 0.0;

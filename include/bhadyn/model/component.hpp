@@ -10,6 +10,11 @@
 
 namespace bhadyn::model {
 
+// [m] Points along the string closer than this are one point: the discretiser merges them into
+// one mesh node, and model::validate rejects two features that would have to share one (two
+// bends at one joint).
+inline constexpr double kFeatureMergeDistance = 1e-3;
+
 enum class ComponentType {
   kBit,
   kDrillCollar,
