@@ -59,12 +59,18 @@ std::string mode_plane(const std::vector<Mode>& modes, std::size_t i) {
   if (m.pair_of != 0 || (i + 1 < modes.size() && modes[i + 1].pair_of == m.index)) {
     return "both (x2)";
   }
+  return lateral_plane(m.shape.u1, m.shape.u2);
+}
+
+std::string lateral_plane(const std::vector<double>& u1, const std::vector<double>& u2) {
   double a1 = 0.0, a2 = 0.0;
-  for (double x : m.shape.u1)
+  for (double x : u1)
     a1 = std::max(a1, std::abs(x));
-  for (double x : m.shape.u2)
+  for (double x : u2)
     a2 = std::max(a2, std::abs(x));
-  return a1 >= a2 ? "high side" : "right side";
+  if (a2 <= kPlaneShare * a1) return "high side";
+  if (a1 <= kPlaneShare * a2) return "right side";
+  return "both";
 }
 
 namespace {

@@ -75,7 +75,9 @@ void read_blades(const JsonObject& o, model::Component& c) {
                        {"od", "length", "position", "eccentricity", "eccentric_angle"});
     model::Blade blade;
     blade.od = b.required_quantity("od", D::kLength, F::kDiameter, Check::kPositive);
-    blade.length = b.required_quantity("length", D::kLength, F::kDefault, Check::kPositive);
+    // No length (or 0): a point contact at `position`, e.g. a stabilizer at gauge modelled as
+    // a lateral pin without inventing a blade length.
+    b.quantity("length", D::kLength, F::kDefault, blade.length, Check::kNonNegative);
     blade.position = b.required_quantity("position", D::kLength, F::kDefault, Check::kNonNegative);
     b.quantity("eccentricity", D::kLength, F::kSmallLength, blade.eccentricity,
                Check::kNonNegative);
@@ -134,13 +136,13 @@ model::Component parse_component(const nlohmann::json& value, const std::string&
                                  const ComponentContext& ctx, std::string* id) {
   const units::UnitSystem sys = ctx.system;
   const std::initializer_list<std::string_view> case_keys = {
-      "type",    "name",       "ref",           "length",    "od",     "id",   "bore",
-      "weight",  "area",       "second_moment", "material",  "blades", "bend", "motor",
-      "sensors", "tool_joint", "bit",           "imbalance", "source"};
+      "type",    "name",       "ref",           "length",    "od",     "id",          "bore",
+      "weight",  "area",       "second_moment", "material",  "blades", "bend",        "motor",
+      "sensors", "tool_joint", "bit",           "imbalance", "source", "internal_mud"};
   const std::initializer_list<std::string_view> library_keys = {
-      "id",     "type",    "name",          "length",   "od",        "bore",
-      "weight", "area",    "second_moment", "material", "blades",    "bend",
-      "motor",  "sensors", "tool_joint",    "bit",      "imbalance", "source"};
+      "id",         "type",          "name",      "length", "od",          "bore",  "weight",
+      "area",       "second_moment", "material",  "blades", "bend",        "motor", "sensors",
+      "tool_joint", "bit",           "imbalance", "source", "internal_mud"};
   // In a library entry "id" is the library id, so the bore is spelt "bore" there; case files
   // accept both spellings ("id" as in the schema, "bore" as in the library), not both at once.
   const JsonObject o(value, path, sys, ctx.library_entry ? library_keys : case_keys);
@@ -222,12 +224,14 @@ model::Component parse_component(const nlohmann::json& value, const std::string&
       });
   read_optional_object(o, "bit", c.bit,
                        [&](const nlohmann::json& v, const std::string& p, model::BitSpec& b) {
-                         const JsonObject bo(v, p, sys, {"kind", "blades", "cones"});
+                         const JsonObject bo(v, p, sys, {"kind", "blades", "cones", "gauge"});
                          bo.enumeration("kind", b.kind, kBitKinds);
+                         bo.quantity("gauge", D::kLength, F::kDiameter, b.gauge, Check::kPositive);
                          bo.integer("blades", b.blade_count, 1, 20);
                          bo.integer("cones", b.cone_count, 1, 4);
                        });
   read_imbalance(o, c);
+  o.boolean("internal_mud", c.internal_mud);
   o.string("source", c.source);
   check_component(c, path);
   return c;
@@ -246,6 +250,14 @@ void check_component(const model::Component& c, const std::string& path) {
       throw InputError(join_path(index_path(join_path(path, "blades"), i), "od"),
                        "blade OD is smaller than the body OD");
     }
+  }
+  if (c.bit && c.bit->gauge > 0.0 && c.bit->gauge < c.od) {
+    throw InputError(
+        join_path(path, "bit.gauge"),
+        "bit gauge " +
+            format_quantity(c.bit->gauge, D::kLength, units::UnitSystem::kOilfield, F::kDiameter) +
+            " is smaller than the bit body OD " +
+            format_quantity(c.od, D::kLength, units::UnitSystem::kOilfield, F::kDiameter));
   }
 }
 
@@ -316,6 +328,7 @@ nlohmann::ordered_json component_to_json(const model::Component& c, units::UnitS
     j["bit"] = {{"kind", std::string(bit_kind_name(c.bit->kind))},
                 {"blades", c.bit->blade_count},
                 {"cones", c.bit->cone_count}};
+    if (c.bit->gauge > 0.0) j["bit"]["gauge"] = q(c.bit->gauge, D::kLength, F::kDiameter);
   } else if (ref) {
     j["bit"] = nullptr;
   }
@@ -327,6 +340,7 @@ nlohmann::ordered_json component_to_json(const model::Component& c, units::UnitS
                                 {"position", q(m.position, D::kLength)}});
     }
   }
+  if (!c.internal_mud || ref) j["internal_mud"] = c.internal_mud;
   j["source"] = c.source;
   return j;
 }

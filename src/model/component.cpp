@@ -50,12 +50,14 @@ double Component::max_od() const {
   double d = od;
   for (const Blade& b : blades) d = std::max(d, b.od + 2.0 * b.eccentricity);
   if (tool_joint) d = std::max(d, tool_joint->od);
+  if (bit) d = std::max(d, bit->gauge);
   return d;
 }
 
 double contact_radius(const Component& c) {
   double d = c.od;
   if (c.tool_joint) d = std::max(d, c.tool_joint->od);
+  if (c.bit) d = std::max(d, c.bit->gauge);
   return 0.5 * d;
 }
 

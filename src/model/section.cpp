@@ -40,10 +40,13 @@ SectionProperties section_properties(const Component& c, double fluid_density) {
   s.mass_per_length = c.mass_per_length.value_or(steel_mass);
   const double mass_ratio = steel_mass > 0.0 ? s.mass_per_length / steel_mass : 1.0;
   s.polar_inertia_per_length = c.material.density * s.polar_moment * mass_ratio;
-  s.internal_fluid_mass = fluid_density * kPi / 4.0 * c.id * c.id;
+  const double bore_mud = fluid_density * kPi / 4.0 * c.id * c.id;  // [kg/m]
+  s.internal_fluid_mass = c.internal_mud ? bore_mud : 0.0;
   s.displaced_fluid_mass = fluid_density * kPi / 4.0 * c.od * c.od;
   s.buoyed_weight = s.mass_per_length * units::kGravity *
                     buoyancy_factor(fluid_density, c.material.density);
+  // An empty bore displaces mud too: the closed tube's weight loses the bore's mud as well.
+  if (!c.internal_mud) s.buoyed_weight -= bore_mud * units::kGravity;
   const double poisson = s.youngs_modulus / (2.0 * s.shear_modulus) - 1.0;
   s.shear_coefficient = tube_shear_coefficient(c.od, c.id, poisson);
   return s;

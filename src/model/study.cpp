@@ -48,8 +48,8 @@ void validate_component(const Component& c, const std::string& path) {
     const std::string bp = path + ".blades[" + std::to_string(i) + "]";
     require(b.od >= c.od, bp + ".od",
             "blade OD " + inches(b.od) + " is smaller than the body OD " + inches(c.od));
-    require(b.length > 0.0 && b.length <= c.length + 1e-9, bp + ".length",
-            "blade length must be positive and within the component length");
+    require(b.length >= 0.0 && b.length <= c.length + 1e-9, bp + ".length",
+            "blade length must be zero (a point contact) or positive, within the component length");
     require(b.position >= 0.0 && b.position <= c.length + 1e-9, bp + ".position",
             "blade centre must lie within the component (0.." + std::to_string(c.length) + " m)");
     require(b.eccentricity >= 0.0, bp + ".eccentricity", "eccentricity must not be negative");
@@ -65,6 +65,9 @@ void validate_component(const Component& c, const std::string& path) {
             "blade count must be between 1 and 20");
     require(c.bit->cone_count >= 1 && c.bit->cone_count <= 4, path + ".bit.cones",
             "cone count must be between 1 and 4");
+    require(
+        c.bit->gauge == 0.0 || c.bit->gauge >= c.od, path + ".bit.gauge",
+        "bit gauge " + inches(c.bit->gauge) + " is smaller than the bit body OD " + inches(c.od));
   }
   if (c.tool_joint) {
     require(c.tool_joint->od >= c.od, path + ".tool_joint.od",
@@ -184,6 +187,10 @@ void validate(const Study& study) {
         if (c.tool_joint) {
           require(c.tool_joint->od <= h->diameter + 1e-9, path + ".tool_joint.od",
                   inches(c.tool_joint->od) + " is larger than the hole, " + inches(h->diameter));
+        }
+        if (c.bit) {
+          require(c.bit->gauge <= h->diameter + 1e-9, path + ".bit.gauge",
+                  inches(c.bit->gauge) + " is larger than the hole, " + inches(h->diameter));
         }
       }
       distance += c.length;

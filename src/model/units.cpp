@@ -81,6 +81,7 @@ const std::vector<UnitDef>& unit_table() {
       {"GPa", D::kPressure, kGigapascal},
       {"psi", D::kPressure, kPsi},
       {"ksi", D::kPressure, kKsi},
+      {"Mpsi", D::kPressure, kMpsi},
       {"bar", D::kPressure, 1e5},
       // density
       {"kg/m3", D::kDensity, 1.0},

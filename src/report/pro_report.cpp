@@ -1,5 +1,8 @@
 #include "bhadyn/report/pro_report.hpp"
 
+#include <cmath>
+
+#include "bhadyn/basic/modal.hpp"
 #include "bhadyn/model/units.hpp"
 
 namespace bhadyn::report {
@@ -111,19 +114,39 @@ nlohmann::json statics_json(const pro::StaticsResult& r) {
   return j;
 }
 
+namespace {
+
+// Plane of mode i of the 3D modal result, as the straight-hole table gives it: "both (x2)" for a
+// degenerate lateral pair, else basic::lateral_plane of the shape, "-" for axial and torsional.
+std::string pro_mode_plane(const std::vector<pro::Mode>& modes, std::size_t i) {
+  const pro::Mode& m = modes[i];
+  if (m.kind != pro::ModeKind::kLateral) return "-";
+  const auto same = [&](std::size_t j) {
+    return j < modes.size() && modes[j].kind == pro::ModeKind::kLateral &&
+           std::abs(modes[j].frequency_hz - m.frequency_hz) <=
+               basic::kPairTolerance * m.frequency_hz;
+  };
+  if ((i > 0 && same(i - 1)) || same(i + 1)) return "both (x2)";
+  return basic::lateral_plane(m.shape.u1, m.shape.u2);
+}
+
+}  // namespace
+
 Table modal_mode_table(const pro::ModalResult& r) {
   Table t("Natural vibrations about the 3D static state");
   t.add_column(col("Mode", "index", Dimension::kDimensionless))
       .add_column(
           col("Frequency", "frequency_rad_s", Dimension::kAngularVelocity, Flavour::kDefault, "Hz"))
       .add_column(col("Kind", "kind", Dimension::kDimensionless))
+      .add_column(col("Plane", "plane", Dimension::kDimensionless))
       .add_column(col("Lateral share", "lateral_share", Dimension::kDimensionless))
       .add_column(col("Axial share", "axial_share", Dimension::kDimensionless))
       .add_column(col("Torsional share", "torsional_share", Dimension::kDimensionless));
-  for (const pro::Mode& m : r.modes) {
+  for (std::size_t i = 0; i < r.modes.size(); ++i) {
+    const pro::Mode& m = r.modes[i];
     t.add_row({std::to_string(m.index), 2.0 * units::kPi * m.frequency_hz,
-               std::string(pro::mode_kind_name(m.kind)), m.lateral_share, m.axial_share,
-               m.torsional_share});
+               std::string(pro::mode_kind_name(m.kind)), pro_mode_plane(r.modes, i),
+               m.lateral_share, m.axial_share, m.torsional_share});
   }
   return t;
 }
@@ -154,7 +177,8 @@ nlohmann::json modal_json(const pro::ModalResult& r) {
                   {"contacts", r.statics.contacts.size()}};
   if (!r.report.ok()) return j;
   nlohmann::json modes = nlohmann::json::array();
-  for (const pro::Mode& m : r.modes) {
+  for (std::size_t mi = 0; mi < r.modes.size(); ++mi) {
+    const pro::Mode& m = r.modes[mi];
     nlohmann::json shape = nlohmann::json::array();
     for (size_t i = 0; i < m.shape.distance_from_bit.size(); ++i) {
       shape.push_back({{"distance_from_bit_m", m.shape.distance_from_bit[i]},
@@ -166,6 +190,7 @@ nlohmann::json modal_json(const pro::ModalResult& r) {
     modes.push_back({{"index", m.index},
                      {"frequency_hz", m.frequency_hz},
                      {"kind", pro::mode_kind_name(m.kind)},
+                     {"plane", pro_mode_plane(r.modes, mi)},
                      {"lateral_share", m.lateral_share},
                      {"axial_share", m.axial_share},
                      {"torsional_share", m.torsional_share},

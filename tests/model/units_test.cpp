@@ -21,6 +21,7 @@ TEST(Units, KnownFactors) {
   EXPECT_NEAR(si("ppg"), 119.826427, 1e-6);           // 1 lbm/galUS
   EXPECT_NEAR(si("lb/ft"), 1.48816394, 1e-8);         // 1 lbm/ft
   EXPECT_NEAR(si("psi"), 6894.757293, 1e-6);
+  EXPECT_NEAR(si("Mpsi"), 6.894757293e9, 1.0);        // moduli: E = 30 Mpsi = 206.8 GPa
   EXPECT_NEAR(si("deg/100ft"), 5.72614e-4, 1e-9);     // rad/m
   EXPECT_NEAR(si("deg/30m"), 5.81776e-4, 1e-9);
   EXPECT_NEAR(si("rpm"), 0.104719755, 1e-9);

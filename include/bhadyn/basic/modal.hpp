@@ -50,9 +50,16 @@ inline constexpr double kPairTolerance = 1e-6;
 // Sets Mode::pair_of for consecutive lateral modes with equal frequency (within kPairTolerance).
 void mark_lateral_pairs(std::vector<Mode>& modes);
 
-// Plane of a lateral mode for the engineer: "both (x2)" for a pair, else "high side" /
-// "right side" by the larger modal amplitude, "-" for axial and torsional modes.
+// Plane of a lateral mode for the engineer: "both (x2)" for a pair, else lateral_plane of its
+// shape, "-" for axial and torsional modes.
 std::string mode_plane(const std::vector<Mode>& modes, std::size_t i);
+
+// Plane of one lateral mode shape (high-side u1, right-side u2 amplitudes along the string, any
+// model): "high side" or "right side" when the largest amplitude in the other plane is at most
+// kPlaneShare of it, else "both" (a shape turned between the planes, e.g. about a 3D static
+// state). The straight-hole model's planes are uncoupled, so its modes are always one or the other.
+inline constexpr double kPlaneShare = 0.5;
+std::string lateral_plane(const std::vector<double>& u1, const std::vector<double>& u2);
 
 // Largest mode count accepted by ModalOptions (critical speeds grow to kMaxAutoModes).
 inline constexpr int kMaxModeCount = 500;

@@ -43,9 +43,11 @@ struct Material {
 };
 
 // A stabilizer blade set, reamer cutter block, bit gauge or sleeve: the part that touches the wall.
+// A blade of no length is a point contact (a stabilizer at gauge taken as a lateral pin in the
+// straight-hole model and as one contact node in the 3D model).
 struct Blade {
   double od = 0.0;            // [m] outer diameter over the blades
-  double length = 0.0;        // [m] axial length of the blades
+  double length = 0.0;        // [m] axial length of the blades; 0 = point contact
   double position = 0.0;      // [m] blade centre, from the component's lower end
   double eccentricity = 0.0;  // [m] offset of the blade circle centre from the tool axis
   double eccentric_angle = 0.0;  // [rad] direction of that offset in the tool's own frame
@@ -66,6 +68,9 @@ struct BitSpec {
   BitKind kind = BitKind::kPdc;
   int blade_count = 6;  // PDC blades; roller cone bits use cone_count
   int cone_count = 3;
+  // [m] gauge diameter, the bit's contact diameter with the wall, when it differs from the bit
+  // body OD (which gives the section); 0 = the OD is the gauge.
+  double gauge = 0.0;
   bool operator==(const BitSpec&) const = default;
   // Axial excitations per revolution: blade count (PDC) or cone count (roller cone, 3x).
   int excitation_multiple() const {
@@ -119,6 +124,10 @@ struct Component {
   std::optional<MotorSpec> motor;    // mud motors
   std::vector<double> sensor_positions;  // [m] MWD/LWD sensors, from the lower end
   std::vector<MassImbalance> imbalances;
+  // The bore is full of mud (open-ended pipe, the default). False: empty (floated casing, a
+  // closed float): no mud mass moves with the pipe and the buoyed weight is that of a closed
+  // tube, steel weight minus the mud displaced by the whole outer volume.
+  bool internal_mud = true;
 
   std::string source;  // where the numbers come from (catalogue, API RP 7G table, ...)
 
@@ -131,7 +140,8 @@ struct Component {
 // [m] Contact radius of a component's body: the radius of what touches the wall between its
 // blades, the same in every model (straight-hole q/r foundation and tangency, 3D wall contact,
 // snaking and buckling screens): half the tool-joint OD for jointed pipe (the joints carry the
-// pipe; the body between them never reaches the wall), else half the body OD. Blades and
+// pipe; the body between them never reaches the wall), half the gauge of a bit with a gauge,
+// else half the body OD. Blades and
 // stabilizers are point features on top of this (fem::Node::contact_radius).
 double contact_radius(const Component& c);
 

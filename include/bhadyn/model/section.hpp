@@ -19,9 +19,11 @@ struct SectionProperties {
   double gj = 0.0;               // [N.m2] torsional stiffness
   double mass_per_length = 0.0;  // [kg/m] steel (or the catalogue weight) in air
   double polar_inertia_per_length = 0.0;  // [kg.m] mass moment of inertia per length about axis
-  double internal_fluid_mass = 0.0;   // [kg/m] rho_f pi id^2 / 4 (moves with the pipe)
+  double internal_fluid_mass = 0.0;       // [kg/m] rho_f pi id^2 / 4 (moves with the pipe); 0 when
+                                          // the component's internal_mud is off
   double displaced_fluid_mass = 0.0;  // [kg/m] rho_f pi od^2 / 4 (added mass with C_m = 1)
-  double buoyed_weight = 0.0;    // [N/m] mass_per_length g (1 - rho_f / rho_steel)
+  double buoyed_weight = 0.0;         // [N/m] mass_per_length g (1 - rho_f / rho_steel), less
+                                      // rho_f g pi id^2 / 4 when internal_mud is off (closed tube)
   double shear_coefficient = 0.0;  // [-] Timoshenko k for a thick tube (Cowper 1966)
 };
 

@@ -40,6 +40,7 @@ inline constexpr double kMegapascal = 1e6;
 inline constexpr double kGigapascal = 1e9;
 inline constexpr double kPsi = kPoundForce / (kInch * kInch);
 inline constexpr double kKsi = 1e3 * kPsi;
+inline constexpr double kMpsi = 1e6 * kPsi;  // moduli in oilfield catalogues (E = 30 Mpsi)
 // Volume
 inline constexpr double kGallonUs = 3.785411784e-3;
 inline constexpr double kBarrel = 42.0 * kGallonUs;
