@@ -123,15 +123,15 @@ ExcitationSources find_excitation_sources(const StaticModel& model, const model:
     }
   }
   if (options.bend) {
-    // Same bend lookup as the static model: the node's component, or the one above at a boundary;
-    // the angle and toolface as the case gives them.
+    // Same bend lookup as the static model: the component the mesh names for the bend node; the
+    // angle and toolface as the case gives them (the forced state itself is bend-free).
     for (int i = 0; i < mesh.node_count(); ++i) {
       const fem::Node& n = mesh.nodes[i];
       if (!n.has(fem::kNodeBend) || i >= mesh.element_count()) continue;
-      const fem::MeshComponent* mc = &mesh.components[n.component];
-      if (!as_given(study, *mc).bend) mc = &mesh.components[mesh.elements[i].component];
-      const model::Component& c = as_given(study, *mc);
+      if (n.bend_component < 0) continue;
+      const model::Component& c = as_given(study, mesh.components[n.bend_component]);
       if (!c.bend || !(c.bend->angle > 0.0)) continue;
+      const fem::MeshComponent* mc = &mesh.components[n.bend_component];
       src.bends.push_back({i, i, c.bend->angle, c.bend->toolface,
                            at_text("bend of", mc->name, n.distance_from_bit)});
     }
