@@ -11,6 +11,7 @@
 #include "bhadyn/io/quantity.hpp"
 #include "bhadyn/report/analytic_report.hpp"
 #include "bhadyn/report/basic_report.hpp"
+#include "bhadyn/study/analysis.hpp"
 #include "commands.hpp"
 
 namespace bhadyn::app {
@@ -43,7 +44,8 @@ int run_buckling(const BucklingCli& cli) {
     if (cli.vertical == analytic::vertical_condition_name(v)) options.vertical = v;
   }
   if (cli.tool_joint_clearance) options.use_tool_joint_clearance = true;
-  const analytic::BucklingResult r = analytic::buckling(study, options);
+  const study::Result result = study::run("buckling", study, options);
+  const auto& r = result.get<analytic::BucklingResult>();
   const report::Table table = report::buckling_table(r);
   if (cli.common.json_path != "-") {
     std::cout << "Buckling screen: " << (study.name.empty() ? cli.common.case_path : study.name)
@@ -60,8 +62,8 @@ int run_buckling(const BucklingCli& cli) {
   if (cli.fe) {
     // The FE counterpart: (K_e + K_g(weight) + lambda K_g(WOB)) phi = 0 on the straight-hole
     // model (src/basic), with the supports and foundation settings of the case.
-    const basic::BucklingResult fe =
-        basic::fe_buckling(study, basic::BucklingOptions::from_study(study));
+    const study::Result fe_result = study::run("fe-buckling", study);
+    const auto& fe = fe_result.get<basic::BucklingResult>();
     if (cli.common.json_path != "-") std::cout << "\n" << report::buckling_text(fe, system);
     json["fe"] = report::buckling_json(fe);
     ok = ok && fe.report.ok();

@@ -8,6 +8,7 @@
 #include "bhadyn/basic/critical_speeds.hpp"
 #include "bhadyn/io/atomic_file.hpp"
 #include "bhadyn/report/basic_report.hpp"
+#include "bhadyn/study/analysis.hpp"
 #include "commands.hpp"
 
 namespace bhadyn::app {
@@ -32,7 +33,8 @@ int run_critical_speeds(const CriticalSpeedsCli& cli) {
   if (cli.foundation) options.modal.model.gravity_foundation = true;
   if (cli.no_foundation) options.modal.model.gravity_foundation = false;
   if (cli.max_modes > 0) options.max_modes = cli.max_modes;
-  const basic::CriticalSpeedResult r = basic::critical_speeds(study, options);
+  const study::Result result = study::run("critical-speeds", study, options);
+  const auto& r = result.get<basic::CriticalSpeedResult>();
 
   if (cli.common.json_path != "-") std::cout << report::critical_speeds_text(r, system);
   if (!cli.common.json_path.empty()) {

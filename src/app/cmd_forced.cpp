@@ -12,6 +12,7 @@
 #include "bhadyn/pro/forced_map.hpp"
 #include "bhadyn/pro/forced_response.hpp"
 #include "bhadyn/report/forced_report.hpp"
+#include "bhadyn/study/analysis.hpp"
 #include "commands.hpp"
 #include "forced_cli.hpp"
 
@@ -66,7 +67,8 @@ int run_forced(const ForcedCli& cli) {
   pro::ForcedOptions o = pro::ForcedOptions::from_study(study);
   apply(cli, o);
   o.keep_profiles = cli.profiles;
-  const pro::ForcedResult r = pro::analyse_forced(study, o);
+  const study::Result result = study::run("forced", study, o);
+  const auto& r = result.get<pro::ForcedResult>();
   const units::UnitSystem system = display_units(cli.common, study);
   if (cli.common.json_path != "-") std::cout << report::forced_text(r, system);
   write_json_output(cli.common, report::forced_json(r, cli.profiles).dump(1));
@@ -134,7 +136,8 @@ int run_forced_map(const ForcedCli& cli) {
     o.axis = pro::ForcedMapAxis::kMotorSpeed;
     o.motor_speed = parse_sweep(cli.motor_rpm, units::kRpm, "--motor-rpm");
   }
-  const pro::ForcedMap m = pro::analyse_forced_map(study, o);
+  const study::Result result = study::run("forced-map", study, o);
+  const auto& m = result.get<pro::ForcedMap>();
   const units::UnitSystem system = display_units(cli.common, study);
   if (cli.common.json_path != "-") std::cout << report::forced_map_text(m, system);
   write_json_output(cli.common, report::forced_map_json(m).dump(1));

@@ -12,6 +12,7 @@
 #include "bhadyn/basic/lateral_map.hpp"
 #include "bhadyn/io/atomic_file.hpp"
 #include "bhadyn/report/basic_report.hpp"
+#include "bhadyn/study/analysis.hpp"
 #include "commands.hpp"
 #include "forced_cli.hpp"
 
@@ -40,7 +41,8 @@ int run_lateral_map(const LateralMapCli& cli) {
   if (cli.modes > 0) options.mode_count = cli.modes;
   if (cli.foundation) options.modal.model.gravity_foundation = true;
   if (cli.no_foundation) options.modal.model.gravity_foundation = false;
-  const basic::LateralMapResult r = basic::lateral_map(study, options);
+  const study::Result result = study::run("lateral-map", study, options);
+  const auto& r = result.get<basic::LateralMapResult>();
 
   if (cli.common.json_path != "-") std::cout << report::lateral_map_text(r, system);
   if (!cli.common.json_path.empty()) {

@@ -6,6 +6,7 @@
 #include "bhadyn/io/atomic_file.hpp"
 #include "bhadyn/pro/modal.hpp"
 #include "bhadyn/report/pro_report.hpp"
+#include "bhadyn/study/analysis.hpp"
 #include "commands.hpp"
 
 namespace bhadyn::app {
@@ -14,8 +15,8 @@ namespace {
 
 int run_modal(const CommonOptions& opts) {
   const model::Study study = load_case(opts);
-  const pro::ModalOptions o = pro::ModalOptions::from_study(study);
-  const pro::ModalResult r = pro::analyse_modal(study, o);
+  const study::Result result = study::run("modal", study);
+  const auto& r = result.get<pro::ModalResult>();
   const units::UnitSystem system = display_units(opts, study);
   const bool quiet = opts.json_path == "-";
   if (!quiet) std::cout << r.statics.summary() << "\n" << r.summary() << "\n";

@@ -7,6 +7,7 @@
 #include "bhadyn/analytic/natfreq.hpp"
 #include "bhadyn/io/atomic_file.hpp"
 #include "bhadyn/report/analytic_report.hpp"
+#include "bhadyn/study/analysis.hpp"
 #include "commands.hpp"
 
 namespace bhadyn::app {
@@ -32,7 +33,8 @@ int run_natfreq(const NatfreqCli& cli) {
   analytic::NatfreqOptions options = analytic::NatfreqOptions::from(study);
   if (cli.modes > 0) options.mode_count = cli.modes;
   if (cli.tool_joints) options.include_tool_joints = true;
-  const analytic::NatfreqResult r = analytic::natfreq(study, options);
+  const study::Result result = study::run("natfreq", study, options);
+  const auto& r = result.get<analytic::NatfreqResult>();
 
   if (cli.common.json_path != "-") {
     std::cout << "NATFREQ: " << (study.name.empty() ? cli.common.case_path : study.name) << "\n"

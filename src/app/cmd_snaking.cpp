@@ -7,6 +7,7 @@
 #include "bhadyn/analytic/snaking.hpp"
 #include "bhadyn/io/atomic_file.hpp"
 #include "bhadyn/report/analytic_report.hpp"
+#include "bhadyn/study/analysis.hpp"
 #include "commands.hpp"
 
 namespace bhadyn::app {
@@ -29,7 +30,8 @@ int run_snaking(const SnakingCli& cli) {
     if (cli.mass == analytic::snaking_mass_name(m)) options.mass = m;
   }
   if (cli.tool_joint_clearance) options.use_tool_joint_clearance = true;
-  const analytic::SnakingResult r = analytic::snaking(study, options);
+  const study::Result result = study::run("snaking", study, options);
+  const auto& r = result.get<analytic::SnakingResult>();
   const report::Table table = report::snaking_table(r);
   if (cli.common.json_path != "-") {
     std::cout << "Snaking threshold (Heisig-Neubert): "

@@ -6,6 +6,7 @@
 #include "bhadyn/io/atomic_file.hpp"
 #include "bhadyn/pro/statics.hpp"
 #include "bhadyn/report/pro_report.hpp"
+#include "bhadyn/study/analysis.hpp"
 #include "commands.hpp"
 
 namespace bhadyn::app {
@@ -16,7 +17,8 @@ int run_statics(const CommonOptions& opts, bool to_surface) {
   const model::Study study = load_case(opts);
   pro::StaticsOptions o = pro::StaticsOptions::from_study(study);
   if (to_surface) o.model_length = -1.0;
-  const pro::StaticsResult r = pro::analyse_statics(study, o);
+  const study::Result result = study::run("statics", study, o);
+  const auto& r = result.get<pro::StaticsResult>();
   const units::UnitSystem system = display_units(opts, study);
   const bool quiet = opts.json_path == "-";
   if (!quiet) std::cout << r.summary() << "\n";
