@@ -1,12 +1,14 @@
 // bhadyn render PLOT CASE -o FILE.png: one plot exported as PNG without UI chrome, off-screen.
 // The plots are render::plot_catalog() (one entry each in src/render/plot_catalog.cpp); the
-// analysis plots run their analysis with the case file's options, as the CLI commands do.
+// analyses a plot needs run here through the study layer, with the case file's options as the CLI
+// commands use them, and the plot draws their results.
 // Exit codes: 2 unknown PLOT or a plot this build cannot make, 3 the analysis failed.
 
 #include <iostream>
 
 #include "bhadyn/model/error.hpp"
 #include "bhadyn/render/plot_catalog.hpp"
+#include "bhadyn/study/analysis.hpp"
 #include "commands.hpp"
 #include "gui_services.hpp"
 
@@ -46,7 +48,12 @@ int run_render(const RenderOptions& o) {
   const units::UnitSystem system = display_units(o.common, study);
   std::vector<render::PlotSpec> panels;
   try {
-    panels = entry->build(study, system);
+    std::vector<study::Result> results;
+    for (const study::Request& q : render::plot_requests(*entry, study)) {
+      study::Progress progress;
+      results.push_back(study::run(q, study, progress));
+    }
+    panels = render::draw_results(*entry, study, results, system);
   } catch (const render::AnalysisFailed& e) {
     std::cerr << "error: " << e.what() << "\n";
     return kExitNumerical;

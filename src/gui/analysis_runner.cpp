@@ -11,15 +11,11 @@
 
 namespace bhadyn::gui {
 
-void Progress::set(double fraction, std::string stage) {
-  fraction_.store(std::clamp(fraction, 0.0, 1.0));
-  std::lock_guard lock(mutex_);
-  stage_ = std::move(stage);
-}
-
-std::string Progress::stage() const {
-  std::lock_guard lock(mutex_);
-  return stage_;
+study::Result run_study_analysis(const std::string& name, const model::Study& study,
+                                 Progress& progress) {
+  study::Result r = study::run(name, study, progress);
+  if (r.cancelled) throw AnalysisCancelled();
+  return r;
 }
 
 void PickedPlots::select(int i) {
@@ -75,8 +71,8 @@ AnalysisOutput check_study(const model::Study& study, units::UnitSystem system, 
   for (const std::string& w : warn)
     out.details.push_back("warning: " + w);
   for (const render::PlotEntry& e : render::plot_catalog()) {
-    if (e.runs_analysis || !e.build) continue;  // the study's own plots only
-    for (render::PlotSpec& spec : e.build(study, system))
+    if (e.runs_analysis() || !e.draw) continue;  // the study's own plots only
+    for (render::PlotSpec& spec : render::draw_results(e, study, {}, system))
       out.plots.push_back(std::move(spec));
   }
   p.set(1.0, "done");
@@ -87,8 +83,9 @@ AnalysisOutput check_study(const model::Study& study, units::UnitSystem system, 
   return out;
 }
 
-// Every plot of the catalogue, in the background (the analysis plots take seconds). A plot whose
-// analysis fails becomes a line of the details; the gallery shows the rest.
+// Every plot of the catalogue, in the background (the analysis plots take seconds): the analyses
+// of each plot run through the study layer, the plot draws their results. A plot whose analysis
+// fails becomes a line of the details; the gallery shows the rest.
 AnalysisOutput build_gallery(const model::Study& study, units::UnitSystem system, Progress& p) {
   AnalysisOutput out;
   out.id = "gallery";
@@ -99,21 +96,32 @@ AnalysisOutput build_gallery(const model::Study& study, units::UnitSystem system
   for (std::size_t i = 0; i < catalog.size(); ++i) {
     const render::PlotEntry& e = catalog[i];
     p.throw_if_cancelled();
-    p.set(static_cast<double>(i) / static_cast<double>(catalog.size()), e.name);
+    const double n = static_cast<double>(catalog.size());
+    p.set_range(0.0, 1.0);
+    p.set(static_cast<double>(i) / n, e.name);
     if (!e.unavailable.empty()) {
       out.details.push_back(e.name + ": needs " + e.unavailable);
       continue;
     }
     try {
-      for (render::PlotSpec& spec : e.build(study, system)) {
+      std::vector<study::Result> results;
+      p.set_range(static_cast<double>(i) / n, static_cast<double>(i + 1) / n);
+      for (const study::Request& q : render::plot_requests(e, study)) {
+        results.push_back(study::run(q, study, p));
+        if (results.back().cancelled) throw AnalysisCancelled();
+      }
+      for (render::PlotSpec& spec : render::draw_results(e, study, results, system)) {
         out.plot_captions.push_back("render " + e.name + ": " + e.description);
         out.plots.push_back(std::move(spec));
       }
+    } catch (const AnalysisCancelled&) {
+      throw;
     } catch (const std::exception& ex) {
       out.details.push_back(e.name + ": " + ex.what());
       ++failed;
     }
   }
+  p.set_range(0.0, 1.0);
   p.set(1.0, "done");
   out.report.elapsed_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -3,8 +3,6 @@
 #include <memory>
 #include <string>
 
-#include "bhadyn/pro/forced_map.hpp"
-#include "bhadyn/pro/forced_response.hpp"
 #include "bhadyn/render/forced_plots.hpp"
 #include "bhadyn/report/forced_report.hpp"
 
@@ -23,10 +21,9 @@ void one_line(AnalysisOutput& out, const SolveReport& report, const std::string&
 AnalysisOutput run_forced(const model::Study& study, UnitSystem u, Progress& p) {
   AnalysisOutput out;
   out.title = "Forced response";
-  p.set(0.05, "3D statics, modes about the static state and the rpm sweep");
-  const pro::ForcedOptions options = pro::ForcedOptions::from_study(study);
-  auto r = std::make_shared<const pro::ForcedResult>(pro::analyse_forced(study, options));
-  p.set(0.9, "tables and plots");
+  study::Result result = run_study_analysis("forced", study, p);
+  auto r = std::make_shared<const pro::ForcedResult>(std::move(result.get<pro::ForcedResult>()));
+  p.set(1.0, "tables and plots");
   out.full_report = report::forced_text(*r, u);
   one_line(out, r->report, r->summary());
   for (const std::string& e : r->excitations)
@@ -57,14 +54,10 @@ AnalysisOutput run_forced(const model::Study& study, UnitSystem u, Progress& p) 
 AnalysisOutput run_forced_map(const model::Study& study, UnitSystem u, Progress& p) {
   AnalysisOutput out;
   out.title = "Forced map";
-  p.set(0.05, "one static state and one rpm sweep per WOB");
-  const pro::ForcedMap m = pro::analyse_forced_map(
-      study, pro::ForcedMapOptions::from_study(study), [&p](int row, int rows) {
-        p.throw_if_cancelled();
-        p.set(0.05 + 0.85 * row / rows, "row " + std::to_string(row + 1) + " of " +
-                                            std::to_string(rows) + ": static state and rpm sweep");
-      });
-  p.set(0.9, "tables and plots");
+  // Progress per row and Cancel between rows come from the study layer.
+  const study::Result result = run_study_analysis("forced-map", study, p);
+  const auto& m = result.get<pro::ForcedMap>();
+  p.set(1.0, "tables and plots");
   out.full_report = report::forced_map_text(m, u);
   one_line(out, m.report, m.summary());
   for (const pro::ForcedMapRow& row : m.rows) {

@@ -3,11 +3,7 @@
 #include <chrono>
 
 #include "bhadyn/analytic/buckling.hpp"
-#include "bhadyn/analytic/natfreq.hpp"
-#include "bhadyn/analytic/snaking.hpp"
-#include "bhadyn/basic/buckling.hpp"
 #include "bhadyn/basic/critical_speeds.hpp"
-#include "bhadyn/basic/lateral_map.hpp"
 #include "bhadyn/gui/forced_analyses.hpp"
 #include "bhadyn/pro/modal.hpp"
 #include "bhadyn/render/analysis_plots.hpp"
@@ -42,10 +38,10 @@ void one_line(AnalysisOutput& out, const SolveReport& report, const std::string&
 AnalysisOutput run_critical_speeds(const model::Study& study, UnitSystem u, Progress& p) {
   AnalysisOutput out;
   out.title = "Critical speeds";
-  p.set(0.05, "modal analysis of the straight-hole model");
-  const basic::CriticalSpeedOptions options = basic::CriticalSpeedOptions::from_study(study);
-  const basic::CriticalSpeedResult r = basic::critical_speeds(study, options);
-  p.set(0.9, "tables and plots");
+  const double avoid_band = basic::CriticalSpeedOptions::from_study(study).avoid_band;
+  const study::Result result = run_study_analysis("critical-speeds", study, p);
+  const auto& r = result.get<basic::CriticalSpeedResult>();
+  p.set(1.0, "tables and plots");
   out.full_report = report::critical_speeds_text(r, u);
   std::string summary = "Critical speeds: " + std::to_string(r.critical_speeds.size()) + " found";
   if (!r.critical_speeds.empty()) {
@@ -60,7 +56,7 @@ AnalysisOutput run_critical_speeds(const model::Study& study, UnitSystem u, Prog
   out.details.push_back("Model: " + std::to_string(m.element_count) + " elements, " +
                         std::to_string(m.free_dof_count) + " free DOFs, WOB " +
                         force_text(m.wob, u) + ", " + std::to_string(m.modes.size()) +
-                        " modes, avoid band +-" + num(100.0 * options.avoid_band) + " %");
+                        " modes, avoid band +-" + num(100.0 * avoid_band) + " %");
   for (const std::string& n : m.notes)
     out.details.push_back("Note: " + n);
   if (!r.report.ok()) return out;
@@ -79,10 +75,9 @@ AnalysisOutput run_critical_speeds(const model::Study& study, UnitSystem u, Prog
 AnalysisOutput run_lateral_map(const model::Study& study, UnitSystem u, Progress& p) {
   AnalysisOutput out;
   out.title = "Lateral map";
-  p.set(0.05, "FE buckling WOB and modal analyses over WOB");
-  const basic::LateralMapResult r =
-      basic::lateral_map(study, basic::LateralMapOptions::from_study(study));
-  p.set(0.9, "tables and plots");
+  const study::Result result = run_study_analysis("lateral-map", study, p);
+  const auto& r = result.get<basic::LateralMapResult>();
+  p.set(1.0, "tables and plots");
   out.full_report = report::lateral_map_text(r, u);
   one_line(out, r.report,
            "Lateral map: " + std::to_string(r.points.size()) + " WOB steps, FE buckling WOB " +
@@ -98,9 +93,9 @@ AnalysisOutput run_lateral_map(const model::Study& study, UnitSystem u, Progress
 AnalysisOutput run_natfreq(const model::Study& study, UnitSystem u, Progress& p) {
   AnalysisOutput out;
   out.title = "NATFREQ";
-  p.set(0.05, "axial and torsional rod modes");
-  const analytic::NatfreqResult r = analytic::natfreq(study, analytic::NatfreqOptions::from(study));
-  p.set(0.9, "tables and plots");
+  const study::Result result = run_study_analysis("natfreq", study, p);
+  const auto& r = result.get<analytic::NatfreqResult>();
+  p.set(1.0, "tables and plots");
   std::string summary = "NATFREQ: " + std::to_string(r.axial.modes.size()) + " axial, " +
                         std::to_string(r.torsional.modes.size()) + " torsional modes";
   if (!r.axial.modes.empty()) summary += ", axial 1: " + num(r.axial.modes[0].frequency) + " Hz";
@@ -127,13 +122,15 @@ AnalysisOutput run_natfreq(const model::Study& study, UnitSystem u, Progress& p)
 AnalysisOutput run_buckling(const model::Study& study, UnitSystem u, Progress& p) {
   AnalysisOutput out;
   out.title = "Buckling";
-  p.set(0.05, "buckling screen of every section");
-  const analytic::BucklingOptions o = analytic::BucklingOptions::from(study);
-  const analytic::BucklingResult r = analytic::buckling(study, o);
-  p.set(0.3, "FE buckling of the straight-hole model");
-  const basic::BucklingResult fe =
-      basic::fe_buckling(study, basic::BucklingOptions::from_study(study));
-  p.set(0.9, "tables and plots");
+  const double spacing = analytic::BucklingOptions::from(study).sample_spacing;
+  p.set_range(0.0, 0.3);
+  const study::Result screen = run_study_analysis("buckling", study, p);
+  p.set_range(0.3, 1.0);
+  const study::Result fe_result = run_study_analysis("fe-buckling", study, p);
+  p.set_range(0.0, 1.0);
+  const auto& r = screen.get<analytic::BucklingResult>();
+  const auto& fe = fe_result.get<basic::BucklingResult>();
+  p.set(1.0, "tables and plots");
   SolveReport report = r.report;
   if (!fe.report.ok()) report = fe.report;
   one_line(out, report,
@@ -143,7 +140,7 @@ AnalysisOutput run_buckling(const model::Study& study, UnitSystem u, Progress& p
   out.details.push_back("FE: " + fe.report.message);
   out.tables = {report::buckling_table(r)};
   out.full_report = report::buckling_table(r).to_text(u) + "\n" + report::buckling_text(fe, u);
-  out.plots = {render::buckling_screen_plot(r, analytic::string_loads(study, o.sample_spacing), u),
+  out.plots = {render::buckling_screen_plot(r, analytic::string_loads(study, spacing), u),
                render::fe_buckling_plot(study, fe, u)};
   p.set(1.0, "done");
   return out;
@@ -152,9 +149,9 @@ AnalysisOutput run_buckling(const model::Study& study, UnitSystem u, Progress& p
 AnalysisOutput run_snaking(const model::Study& study, UnitSystem u, Progress& p) {
   AnalysisOutput out;
   out.title = "Snaking";
-  p.set(0.05, "Heisig-Neubert threshold per section and WOB");
-  const analytic::SnakingResult r = analytic::snaking(study, analytic::SnakingOptions::from(study));
-  p.set(0.9, "tables and plots");
+  const study::Result result = run_study_analysis("snaking", study, p);
+  const auto& r = result.get<analytic::SnakingResult>();
+  p.set(1.0, "tables and plots");
   one_line(out, r.report,
            "Snaking: " + std::to_string(r.sections.size()) + " sections, mass model " +
                analytic::snaking_mass_name(r.mass));
@@ -168,10 +165,11 @@ AnalysisOutput run_snaking(const model::Study& study, UnitSystem u, Progress& p)
 AnalysisOutput run_statics(const model::Study& study, UnitSystem u, Progress& p) {
   AnalysisOutput out;
   out.title = "Statics";
-  p.set(0.05, "3D statics with wall contact (Newton, load steps)");
-  const pro::ModalOptions mo = pro::ModalOptions::from_study(study);
-  pro::StaticsResult st = pro::analyse_statics(study, mo.statics);
-  p.set(0.6, "modes about the static state");
+  // The modal analysis about the static state holds that state (bhadyn modal).
+  const study::Result result = run_study_analysis("modal", study, p);
+  const auto& m = result.get<pro::ModalResult>();
+  const pro::StaticsResult& st = m.statics;
+  p.set(1.0, "tables and plots");
   out.details.push_back(st.summary());
   if (!st.report.ok()) {
     one_line(out, st.report, "");
@@ -186,7 +184,6 @@ AnalysisOutput run_statics(const model::Study& study, UnitSystem u, Progress& p)
                               " " + std::string(fu.name) + ", " +
                               std::to_string(st.contacts.size()) + " contacts";
   const SolveReport statics_report = st.report;
-  const pro::ModalResult m = pro::modal_about_state(std::move(st), mo);
   out.details.push_back(m.summary());
   if (m.report.ok()) {
     out.tables.push_back(report::modal_critical_speed_table(m));

@@ -1,6 +1,8 @@
 #include "bhadyn/render/plot_catalog.hpp"
 
 #include <cmath>
+#include <functional>
+#include <string>
 
 #include "bhadyn/render/analysis_plots.hpp"
 #include "bhadyn/render/forced_plots.hpp"
@@ -13,133 +15,175 @@ namespace bhadyn::render {
 
 namespace {
 
-template <typename Report>
-void require_ok(const Report& report, const std::string& what) {
-  if (!report.ok()) {
-    throw AnalysisFailed(what + ": " + status_name(report.status) + ": " + report.message);
-  }
+using model::Study;
+using study::Request;
+using study::Result;
+using units::UnitSystem;
+using Results = std::vector<Result>;
+
+// A plot of the study alone.
+PlotEntry study_plot(std::string name, std::string description,
+                     std::function<std::vector<PlotSpec>(const Study&, UnitSystem)> draw) {
+  PlotEntry e{std::move(name), std::move(description), {}, {}};
+  e.draw = [draw = std::move(draw)](const Study& s, const Results&, UnitSystem u) {
+    return draw(s, u);
+  };
+  return e;
 }
 
-basic::CriticalSpeedResult run_critical_speeds(const model::Study& s) {
-  basic::CriticalSpeedResult r =
-      basic::critical_speeds(s, basic::CriticalSpeedOptions::from_study(s));
-  require_ok(r.report, "critical speeds");
-  return r;
+// A plot of the results of the named analyses, run with the case's default options.
+PlotEntry result_plot(
+    std::string name, std::string description, std::vector<std::string> analyses,
+    std::function<std::vector<PlotSpec>(const Study&, const Results&, UnitSystem)> draw) {
+  PlotEntry e{std::move(name), std::move(description), {}, std::move(draw)};
+  e.requests = [analyses = std::move(analyses)](const Study& s) {
+    std::vector<Request> out;
+    for (const std::string& a : analyses)
+      out.push_back(study::request(a, s));
+    return out;
+  };
+  return e;
 }
 
-pro::ForcedResult run_forced(const model::Study& s, pro::ForcedOptions o) {
-  pro::ForcedResult r = pro::analyse_forced(s, o);
-  require_ok(r.report, "forced response");
-  return r;
+// A forced sweep for the plots: the case's options with `adjust` applied.
+std::vector<Request> forced_request(const Study& s,
+                                    const std::function<void(pro::ForcedOptions&)>& adjust) {
+  pro::ForcedOptions o = pro::ForcedOptions::from_study(s);
+  adjust(o);
+  return {Request{"forced", o}};
+}
+
+double avoid_band(const Study& s) {
+  return basic::CriticalSpeedOptions::from_study(s).avoid_band;
+}
+
+std::vector<PlotEntry> make_catalog() {
+  std::vector<PlotEntry> c;
+  c.push_back(study_plot(
+      "bha", "BHA outline: body and blade OD against distance from bit, with the schematic",
+      [](const Study& s, UnitSystem u) { return std::vector{bha_profile_plot(s, u)}; }));
+  c.push_back(study_plot("well", "Well path: vertical section and plan view from the survey",
+                         [](const Study& s, UnitSystem u) {
+                           return std::vector{vertical_section_plot(s, u), plan_view_plot(s, u)};
+                         }));
+  c.push_back(result_plot(
+      "mode-shapes", "Straight-hole mode shapes: lateral, and axial / torsional",
+      {"critical-speeds"}, [](const Study& s, const Results& r, UnitSystem u) {
+        const basic::ModalResult& m = r[0].get<basic::CriticalSpeedResult>().modal;
+        return std::vector{lateral_mode_shapes_plot(s, m, u), axial_torsional_shapes_plot(s, m, u)};
+      }));
+  c.push_back(result_plot(
+      "critical-speeds", "Critical rotary speeds with avoid bands and the operating rpm",
+      {"critical-speeds"}, [](const Study&, const Results& r, UnitSystem) {
+        return std::vector{critical_speed_chart(r[0].get<basic::CriticalSpeedResult>())};
+      }));
+  c.push_back(result_plot("lateral-map",
+                          "Lateral critical rpm against WOB up to the FE buckling WOB",
+                          {"lateral-map"}, [](const Study& s, const Results& r, UnitSystem u) {
+                            return std::vector{lateral_map_chart(
+                                s, r[0].get<basic::LateralMapResult>(), avoid_band(s), u)};
+                          }));
+  c.push_back(result_plot(
+      "bending-moment",
+      "3D statics: bending moment, wall contact forces and deflection in the hole along the BHA",
+      {"statics"}, [](const Study& s, const Results& r, UnitSystem u) {
+        return statics_plots(s, r[0].get<pro::StaticsResult>(), u);
+      }));
+  c.push_back(result_plot("statics-modes",
+                          "Lateral modes and critical speeds about the 3D static state", {"modal"},
+                          [](const Study& s, const Results& r, UnitSystem u) {
+                            return statics_modal_plots(s, r[0].get<pro::ModalResult>(), u);
+                          }));
+  PlotEntry resonance = result_plot(
+      "resonance-curve",
+      "Forced response: max dynamic bending moment vs string rpm, critical speeds, threshold", {},
+      [](const Study& s, const Results& r, UnitSystem u) {
+        return std::vector{resonance_curve_plot(s, r[0].get<pro::ForcedResult>(), u)};
+      });
+  resonance.requests = [](const Study& s) {
+    return forced_request(s, [](pro::ForcedOptions& o) { o.keep_profiles = false; });
+  };
+  c.push_back(std::move(resonance));
+  PlotEntry profile = result_plot(
+      "dynamic-bending-moment",
+      "Forced response: dynamic bending moment and stress along the BHA at the operating rpm", {},
+      [](const Study& s, const Results& r, UnitSystem u) {
+        return dynamic_moment_plots(s, r[0].get<pro::ForcedResult>(), 0, u);
+      });
+  profile.requests = [](const Study& s) {
+    // One sweep point at the operating speed (`bhadyn render --rpm` sets it).
+    if (!(s.operating.rotary_speed > 0.0)) {
+      throw AnalysisFailed("dynamic bending moment: the case has no operating rpm");
+    }
+    return forced_request(s, [&s](pro::ForcedOptions& o) {
+      o.rpm = model::Range{s.operating.rotary_speed, s.operating.rotary_speed, 0};
+    });
+  };
+  c.push_back(std::move(profile));
+  c.push_back(result_plot(
+      "forced-map", "Forced response map: string rpm x WOB coloured by max dynamic bending moment",
+      {"forced-map"}, [](const Study& s, const Results& r, UnitSystem u) {
+        return std::vector{forced_map_plot(s, r[0].get<pro::ForcedMap>(), u)};
+      }));
+  c.push_back(result_plot(
+      "natfreq", "NATFREQ: axial and torsional string frequencies and their critical speeds",
+      {"natfreq"}, [](const Study& s, const Results& r, UnitSystem) {
+        const auto& n = r[0].get<analytic::NatfreqResult>();
+        return std::vector{natfreq_frequency_plot(s, n),
+                           natfreq_critical_speed_plot(s, n, avoid_band(s))};
+      }));
+  c.push_back(
+      result_plot("buckling", "Buckling screen along the string and the FE buckled shape",
+                  {"buckling", "fe-buckling"}, [](const Study& s, const Results& r, UnitSystem u) {
+                    // The axial force along the string drawn under the screen (closed form,
+                    // milliseconds).
+                    const double spacing = analytic::BucklingOptions::from(s).sample_spacing;
+                    return std::vector{buckling_screen_plot(r[0].get<analytic::BucklingResult>(),
+                                                            analytic::string_loads(s, spacing), u),
+                                       fe_buckling_plot(s, r[1].get<basic::BucklingResult>(), u)};
+                  }));
+  c.push_back(
+      result_plot("snaking", "Snaking threshold rpm against WOB per section (Heisig-Neubert)",
+                  {"snaking"}, [](const Study& s, const Results& r, UnitSystem u) {
+                    return std::vector{snaking_plot(s, r[0].get<analytic::SnakingResult>(), u)};
+                  }));
+  return c;
 }
 
 }  // namespace
 
 const std::vector<PlotEntry>& plot_catalog() {
-  using model::Study;
-  using units::UnitSystem;
-  // The analyses run with the options the CLI commands use by default (the case file's
-  // "analysis" block): the PNG shows what `bhadyn COMMAND CASE` prints.
-  static const std::vector<PlotEntry> catalog = {
-      {"bha", "BHA outline: body and blade OD against distance from bit, with the schematic",
-       [](const Study& s, UnitSystem u) { return std::vector{bha_profile_plot(s, u)}; }},
-      {"well", "Well path: vertical section and plan view from the survey",
-       [](const Study& s, UnitSystem u) {
-         return std::vector{vertical_section_plot(s, u), plan_view_plot(s, u)};
-       }},
-      {"mode-shapes", "Straight-hole mode shapes: lateral, and axial / torsional",
-       [](const Study& s, UnitSystem u) {
-         const basic::CriticalSpeedResult r = run_critical_speeds(s);
-         return std::vector{lateral_mode_shapes_plot(s, r.modal, u),
-                            axial_torsional_shapes_plot(s, r.modal, u)};
-       },
-       true},
-      {"critical-speeds", "Critical rotary speeds with avoid bands and the operating rpm",
-       [](const Study& s, UnitSystem) {
-         return std::vector{critical_speed_chart(run_critical_speeds(s))};
-       },
-       true},
-      {"lateral-map", "Lateral critical rpm against WOB up to the FE buckling WOB",
-       [](const Study& s, UnitSystem u) {
-         const basic::LateralMapResult r =
-             basic::lateral_map(s, basic::LateralMapOptions::from_study(s));
-         require_ok(r.report, "lateral map");
-         return std::vector{
-             lateral_map_chart(s, r, basic::CriticalSpeedOptions::from_study(s).avoid_band, u)};
-       },
-       true},
-      {"bending-moment",
-       "3D statics: bending moment, wall contact forces and deflection in the hole along the BHA",
-       [](const Study& s, UnitSystem u) {
-         const pro::StaticsResult r = pro::analyse_statics(s, pro::StaticsOptions::from_study(s));
-         require_ok(r.report, "statics");
-         return statics_plots(s, r, u);
-       },
-       true},
-      {"statics-modes", "Lateral modes and critical speeds about the 3D static state",
-       [](const Study& s, UnitSystem u) {
-         const pro::ModalResult r = pro::analyse_modal(s, pro::ModalOptions::from_study(s));
-         require_ok(r.report, "modal about the static state");
-         return statics_modal_plots(s, r, u);
-       },
-       true},
-      {"resonance-curve",
-       "Forced response: max dynamic bending moment vs string rpm, critical speeds, threshold",
-       [](const Study& s, UnitSystem u) {
-         pro::ForcedOptions o = pro::ForcedOptions::from_study(s);
-         o.keep_profiles = false;
-         return std::vector{resonance_curve_plot(s, run_forced(s, o), u)};
-       },
-       true},
-      {"dynamic-bending-moment",
-       "Forced response: dynamic bending moment and stress along the BHA at the operating rpm",
-       [](const Study& s, UnitSystem u) {
-         // One sweep point at the operating speed (`bhadyn render --rpm` sets it).
-         if (!(s.operating.rotary_speed > 0.0)) {
-           throw AnalysisFailed("dynamic bending moment: the case has no operating rpm");
-         }
-         pro::ForcedOptions o = pro::ForcedOptions::from_study(s);
-         o.rpm = model::Range{s.operating.rotary_speed, s.operating.rotary_speed, 0};
-         return dynamic_moment_plots(s, run_forced(s, o), 0, u);
-       },
-       true},
-      {"forced-map", "Forced response map: string rpm x WOB coloured by max dynamic bending moment",
-       [](const Study& s, UnitSystem u) {
-         const pro::ForcedMap m = pro::analyse_forced_map(s, pro::ForcedMapOptions::from_study(s));
-         require_ok(m.report, "forced map");
-         return std::vector{forced_map_plot(s, m, u)};
-       },
-       true},
-      {"natfreq", "NATFREQ: axial and torsional string frequencies and their critical speeds",
-       [](const Study& s, UnitSystem) {
-         const analytic::NatfreqResult r = analytic::natfreq(s, analytic::NatfreqOptions::from(s));
-         require_ok(r.report, "natfreq");
-         return std::vector{natfreq_frequency_plot(s, r),
-                            natfreq_critical_speed_plot(
-                                s, r, basic::CriticalSpeedOptions::from_study(s).avoid_band)};
-       },
-       true},
-      {"buckling", "Buckling screen along the string and the FE buckled shape",
-       [](const Study& s, UnitSystem u) {
-         const analytic::BucklingOptions o = analytic::BucklingOptions::from(s);
-         const analytic::BucklingResult r = analytic::buckling(s, o);
-         require_ok(r.report, "buckling");
-         const basic::BucklingResult fe =
-             basic::fe_buckling(s, basic::BucklingOptions::from_study(s));
-         require_ok(fe.report, "FE buckling");
-         return std::vector{buckling_screen_plot(r, analytic::string_loads(s, o.sample_spacing), u),
-                            fe_buckling_plot(s, fe, u)};
-       },
-       true},
-      {"snaking", "Snaking threshold rpm against WOB per section (Heisig-Neubert)",
-       [](const Study& s, UnitSystem u) {
-         const analytic::SnakingResult r = analytic::snaking(s, analytic::SnakingOptions::from(s));
-         require_ok(r.report, "snaking");
-         return std::vector{snaking_plot(s, r, u)};
-       },
-       true},
-  };
+  static const std::vector<PlotEntry> catalog = make_catalog();
   return catalog;
+}
+
+std::vector<study::Request> plot_requests(const PlotEntry& entry, const model::Study& study) {
+  return entry.requests ? entry.requests(study) : std::vector<study::Request>{};
+}
+
+std::vector<PlotSpec> draw_results(const PlotEntry& entry, const model::Study& study,
+                                   const std::vector<study::Result>& results,
+                                   units::UnitSystem system) {
+  BHADYN_ASSERT(entry.draw, "plot '" << entry.name << "' is not available: " << entry.unavailable);
+  const std::vector<study::Request> requests = plot_requests(entry, study);
+  if (results.size() != requests.size()) {
+    throw AnalysisFailed(entry.name + ": " + std::to_string(requests.size()) + " results needed, " +
+                         std::to_string(results.size()) + " given");
+  }
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    const study::Result& r = results[i];
+    if (r.analysis != requests[i].analysis) {
+      throw AnalysisFailed(entry.name + ": result of '" + r.analysis + "' given for '" +
+                           requests[i].analysis + "'");
+    }
+    if (!r.ok()) {
+      const study::Analysis* a = study::find_analysis(r.analysis);
+      throw AnalysisFailed((a ? a->title : r.analysis) + ": " +
+                           (r.cancelled ? "cancelled" : status_name(r.report.status)) + ": " +
+                           r.report.message);
+    }
+  }
+  return entry.draw(study, results, system);
 }
 
 const PlotEntry* find_plot(std::string_view name) {

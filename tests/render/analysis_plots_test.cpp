@@ -206,10 +206,14 @@ TEST(PlotCatalog, AnalysisPlotsBuildOnTheMainExample) {
   for (const PlotEntry& e : plot_catalog()) {
     SCOPED_TRACE(e.name);
     if (!e.unavailable.empty()) {
-      EXPECT_FALSE(e.build);
+      EXPECT_FALSE(e.draw);
       continue;
     }
-    const std::vector<PlotSpec> panels = e.build(s, units::UnitSystem::kOilfield);
+    // The plot draws what the study layer gives it (render runs no analysis).
+    std::vector<study::Result> results;
+    for (const study::Request& q : plot_requests(e, s))
+      results.push_back(study::run(q.analysis, s, q.options));
+    const std::vector<PlotSpec> panels = draw_results(e, s, results, units::UnitSystem::kOilfield);
     ASSERT_FALSE(panels.empty());
     for (const PlotSpec& p : panels) {
       EXPECT_FALSE(p.title.empty());

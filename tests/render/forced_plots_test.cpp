@@ -302,7 +302,7 @@ TEST(PlotCatalog, ForcedPlotsAreCatalogued) {
   for (const char* name : {"resonance-curve", "dynamic-bending-moment", "forced-map"}) {
     const PlotEntry* e = find_plot(name);
     ASSERT_NE(e, nullptr) << name;
-    EXPECT_TRUE(e->runs_analysis) << name;
+    EXPECT_TRUE(e->runs_analysis()) << name;
     EXPECT_TRUE(e->unavailable.empty()) << name;
   }
 }

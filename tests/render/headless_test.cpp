@@ -42,7 +42,7 @@ TEST(Headless, RowsAreTopFirst) {
 
 TEST(Headless, FramesAreDeterministic) {
   const model::Study s = ts::motor_bha_study();
-  const std::vector<PlotSpec> panels = find_plot("bha")->build(s, units::UnitSystem::kOilfield);
+  const std::vector<PlotSpec> panels = draw_results(*find_plot("bha"), s, {}, units::UnitSystem::kOilfield);
   const Image a = render_panels(panels, 400, 300);
   const Image b = render_panels(panels, 400, 300);
   EXPECT_EQ(a.rgba, b.rgba);
@@ -50,7 +50,7 @@ TEST(Headless, FramesAreDeterministic) {
 
 TEST(Headless, BhaPlotShowsSeriesSchematicAndText) {
   const model::Study s = ts::motor_bha_study();
-  const std::vector<PlotSpec> panels = find_plot("bha")->build(s, units::UnitSystem::kOilfield);
+  const std::vector<PlotSpec> panels = draw_results(*find_plot("bha"), s, {}, units::UnitSystem::kOilfield);
   const Image img = render_panels(panels, 900, 500);
   ASSERT_EQ(img.width, 900);
   ASSERT_EQ(img.height, 500);
@@ -72,7 +72,7 @@ TEST(Headless, BhaPlotShowsSeriesSchematicAndText) {
 TEST(Headless, WellPlotTwoPanels) {
   const model::Study s = ts::motor_bha_study();
   const Image img =
-      render_panels(find_plot("well")->build(s, units::UnitSystem::kOilfield), 1000, 450);
+      render_panels(draw_results(*find_plot("well"), s, {}, units::UnitSystem::kOilfield), 1000, 450);
   // The well path is drawn in both halves.
   EXPECT_GT(count_color(img, series_color(0), 20, {0, 0, 500, 450}), 200);
   EXPECT_GT(count_color(img, series_color(0), 20, {500, 0, 1000, 450}), 200);

@@ -157,8 +157,8 @@ TEST(PlotCatalog, NamesAreUniqueAndBuildOnTheStudy) {
   for (const PlotEntry& e : plot_catalog()) {
     EXPECT_TRUE(names.insert(e.name).second) << e.name;
     // The study's own plots build on any study (analysis plots: analysis_plots_test.cpp).
-    if (e.runs_analysis) continue;
-    EXPECT_FALSE(e.build(s, units::UnitSystem::kOilfield).empty()) << e.name;
+    if (e.runs_analysis()) continue;
+    EXPECT_FALSE(draw_results(e, s, {}, units::UnitSystem::kOilfield).empty()) << e.name;
   }
   EXPECT_NE(find_plot("well"), nullptr);
   EXPECT_NE(find_plot("bha"), nullptr);

@@ -1,16 +1,14 @@
 #pragma once
 // Analyses run in the background (std::async) on a copy of the study, so the GUI keeps drawing
-// and shows progress. An analysis is a registry entry: an id, the button label and a function
-// from (study, display units, progress) to an AnalysisOutput (the solver's report, summary lines
-// and the plots to show). The GUI shows a button for each standard slot ("Critical speeds", ...)
-// and enables it when an entry with that id is registered; connecting e.g. basic::critical_speeds
-// is one register_analysis() call mapping its Result to the render:: plot builders.
+// and shows progress. A GUI entry is an id, the button label and a function from (study, display
+// units, progress) to an AnalysisOutput (the solver's report, summary lines and the plots to
+// show). The entries run their analyses through the study layer (study::run, the registry the
+// CLI uses too) and map the results to the report:: tables and the render:: plots. The GUI shows a
+// button for each standard slot ("Critical speeds", ...) and enables it when an entry with that id
+// is registered.
 
-#include <atomic>
-#include <exception>
 #include <functional>
 #include <future>
-#include <mutex>
 #include <optional>
 #include <string>
 #include <vector>
@@ -19,6 +17,8 @@
 #include "bhadyn/model/study.hpp"
 #include "bhadyn/render/plot.hpp"
 #include "bhadyn/report/table.hpp"
+#include "bhadyn/study/analysis.hpp"
+#include "bhadyn/study/progress.hpp"
 
 namespace bhadyn::gui {
 
@@ -51,32 +51,16 @@ struct AnalysisOutput {
   bool cancelled = false;
 };
 
-// Thrown by Progress::throw_if_cancelled to leave an analysis between two of its steps.
-struct AnalysisCancelled : std::exception {
-  const char* what() const noexcept override { return "cancelled"; }
-};
+// Shared between the GUI thread and the worker: the study layer's progress and cancel. Cancel
+// stops a long analysis at its next step (a row of a map, a plot of the gallery); one that has no
+// steps runs to its end, and its output is discarded all the same.
+using Progress = study::Progress;
+using AnalysisCancelled = study::Cancelled;
 
-// Shared between the GUI thread and the worker.
-class Progress {
- public:
-  void set(double fraction, std::string stage);
-  double fraction() const { return fraction_.load(); }
-  std::string stage() const;
-  bool cancelled() const { return cancel_.load(); }
-  void cancel() { cancel_.store(true); }
-  // For long analyses, between steps (a row of a map, a plot of the gallery): stops the analysis
-  // as soon as Cancel is pressed. An analysis that never calls it runs to its end, and its
-  // output is discarded all the same.
-  void throw_if_cancelled() const {
-    if (cancelled()) throw AnalysisCancelled();
-  }
-
- private:
-  std::atomic<double> fraction_{0.0};
-  std::atomic<bool> cancel_{false};
-  mutable std::mutex mutex_;
-  std::string stage_;
-};
+// study::run(name, study, progress) with the case's default options; throws AnalysisCancelled
+// when Cancel was pressed (the runner then discards the output).
+study::Result run_study_analysis(const std::string& name, const model::Study& study,
+                                 Progress& progress);
 
 using AnalysisFn = std::function<AnalysisOutput(const model::Study&, units::UnitSystem, Progress&)>;
 

@@ -1,10 +1,9 @@
 #pragma once
-// The analyses of this build as GUI registry entries: critical speeds (basic::critical_speeds),
-// lateral map (basic::lateral_map), NATFREQ (analytic::natfreq), buckling (the analytic screen
-// and basic::fe_buckling), snaking (analytic::snaking), statics and the forced response
-// (forced_analyses.hpp). Each calls the same functions with the
-// same options as its CLI command (src/app/cmd_*.cpp, the case file's "analysis" block) and maps
-// the result to the CLI's tables (report::*) and the render:: plots; no physics here.
+// The analyses of this build as GUI registry entries: critical speeds, lateral map, NATFREQ,
+// buckling (the screen and the FE buckling), snaking, statics (the modal analysis about the static
+// state, which holds it) and the forced response (forced_analyses.hpp). Each asks the study layer
+// (study::run, the registry the CLI commands use) for its result with the case file's options and
+// maps it to the CLI's tables (report::*) and the render:: plots; no physics here.
 
 #include <vector>
 
