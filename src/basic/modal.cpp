@@ -12,17 +12,6 @@ namespace bhadyn::basic {
 
 using fem::Dof;
 
-const char* mode_kind_name(ModeKind k) {
-  switch (k) {
-    case ModeKind::kLateral:
-      return "lateral";
-    case ModeKind::kAxial:
-      return "axial";
-    case ModeKind::kTorsional:
-      return "torsional";
-  }
-  return "?";
-}
 
 ModalOptions ModalOptions::from_study(const model::Study& study) {
   ModalOptions o;

@@ -7,18 +7,6 @@
 
 namespace bhadyn::pro {
 
-const char* mode_kind_name(ModeKind k) {
-  switch (k) {
-    case ModeKind::kLateral:
-      return "lateral";
-    case ModeKind::kAxial:
-      return "axial";
-    case ModeKind::kTorsional:
-      return "torsional";
-  }
-  return "lateral";
-}
-
 EnergyShares classify_mode(const Eigen::SparseMatrix<double>& mass, const Eigen::VectorXd& phi) {
   const Eigen::VectorXd mphi = mass * phi;
   double e[3] = {0.0, 0.0, 0.0};

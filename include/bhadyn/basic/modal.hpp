@@ -10,12 +10,13 @@
 
 #include "bhadyn/basic/straight_hole.hpp"
 #include "bhadyn/fem/eigen_solver.hpp"
+#include "bhadyn/model/mode_kind.hpp"
 #include "bhadyn/model/status.hpp"
 
 namespace bhadyn::basic {
 
-enum class ModeKind { kLateral, kAxial, kTorsional };
-const char* mode_kind_name(ModeKind k);  // "lateral", "axial", "torsional"
+using model::mode_kind_name;
+using model::ModeKind;  // model/mode_kind.hpp
 
 // A mode shape sampled at the mesh nodes, normalised for plotting: the largest |component| of
 // the mode's own kind (lateral: max of |u1|, |u2|) is 1 and positive.

@@ -14,10 +14,12 @@
 #include <string>
 #include <vector>
 
+#include "bhadyn/model/mode_kind.hpp"
+
 namespace bhadyn::pro {
 
-enum class ModeKind { kLateral, kAxial, kTorsional };
-const char* mode_kind_name(ModeKind k);  // "lateral", "axial", "torsional"
+using model::ModeKind;  // model/mode_kind.hpp
+using model::mode_kind_name;
 
 struct EnergyShares {
   double lateral = 0.0;
