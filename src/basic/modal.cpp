@@ -5,13 +5,13 @@
 #include <cmath>
 #include <sstream>
 
+#include "bhadyn/fem/mode_classification.hpp"
 #include "bhadyn/model/error.hpp"
 #include "bhadyn/model/units.hpp"
 
 namespace bhadyn::basic {
 
 using fem::Dof;
-
 
 ModalOptions ModalOptions::from_study(const model::Study& study) {
   ModalOptions o;
@@ -62,19 +62,6 @@ using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
-}
-
-// Kinetic-energy share of a DOF group: e^T M e / phi^T M phi with e = phi on the group only.
-double share(const fem::SparseMatrix& m, const Eigen::VectorXd& phi,
-             std::initializer_list<int> dofs, double total) {
-  Eigen::VectorXd e = Eigen::VectorXd::Zero(phi.size());
-  for (Eigen::Index i = 0; i < phi.size(); ++i) {
-    const int local = fem::dof_local(static_cast<int>(i));
-    for (int d : dofs) {
-      if (local == d) e(i) = phi(i);
-    }
-  }
-  return total > 0.0 ? e.dot(m * e) / total : 0.0;
 }
 
 ModeShape shape_of(const fem::Mesh& mesh, const Eigen::VectorXd& phi, ModeKind kind) {
@@ -160,16 +147,11 @@ ModalResult modal_analysis(const StraightHoleModel& model, const fem::SparseMatr
     m.eigenvalue = eig.eigenvalues(i);
     m.frequency_hz = std::sqrt(std::max(0.0, m.eigenvalue)) / (2.0 * units::kPi);
     const Eigen::VectorXd v = phi.col(i);
-    const double total = v.dot(model.mass * v);
-    m.lateral_share = share(model.mass, v, {0, 1, 3, 4}, total);
-    m.axial_share = share(model.mass, v, {2}, total);
-    m.torsional_share = share(model.mass, v, {5}, total);
-    m.kind = ModeKind::kLateral;
-    if (m.axial_share > m.lateral_share && m.axial_share >= m.torsional_share) {
-      m.kind = ModeKind::kAxial;
-    } else if (m.torsional_share > m.lateral_share && m.torsional_share > m.axial_share) {
-      m.kind = ModeKind::kTorsional;
-    }
+    const fem::EnergyShares shares = fem::classify_mode(model.mass, v);
+    m.lateral_share = shares.lateral;
+    m.axial_share = shares.axial;
+    m.torsional_share = shares.torsional;
+    m.kind = shares.kind;
     m.residual = eig.residuals[static_cast<std::size_t>(i)];
     m.shape = shape_of(model.mesh, v, m.kind);
     r.modes.push_back(std::move(m));

@@ -1,35 +1,24 @@
 #pragma once
-// Mode classification and critical speeds for the 3D-well modal analysis.
-//
-// TEMPORARY HOME: the straight-hole model (src/basic, branch fem) has its own classification and
-// critical-speed code with the same definitions; once it lands on this branch these functions are
-// to be replaced by it (kept together here so that the swap touches one file).
-//  - kind: the largest share of kinetic energy phi_i (M phi)_i summed over the lateral
-//    (u1 u2 theta1 theta2), axial (u3) and torsional (theta3) DOFs;
-//  - critical speeds: 60 f / k rpm; lateral modes at k = 1 (imbalance, whirl, bends), axial and
-//    torsional modes at the bit multiple (blade count for PDC bits, cone count for roller cones).
+// Critical speeds of the 3D-well modal analysis: 60 f / k rpm; lateral modes at k = 1
+// (imbalance, whirl, bends), axial and torsional modes at the bit multiple (blade count for PDC
+// bits, cone count for roller cones). The mode kind (model/mode_kind.hpp) and the classifier
+// (fem/mode_classification.hpp: the largest share of kinetic energy phi_i (M phi)_i over the
+// lateral, axial and torsional DOFs) are the ones the straight-hole model uses.
 
-#include <Eigen/Core>
-#include <Eigen/SparseCore>
 #include <string>
 #include <vector>
 
+#include "bhadyn/fem/mode_classification.hpp"
 #include "bhadyn/model/mode_kind.hpp"
 
 namespace bhadyn::pro {
 
-using model::ModeKind;  // model/mode_kind.hpp
 using model::mode_kind_name;
+using model::ModeKind;  // model/mode_kind.hpp
 
-struct EnergyShares {
-  double lateral = 0.0;
-  double axial = 0.0;
-  double torsional = 0.0;
-  ModeKind kind = ModeKind::kLateral;
-};
-
-// Shares of phi^T M phi by DOF kind (phi full, M full).
-EnergyShares classify_mode(const Eigen::SparseMatrix<double>& mass, const Eigen::VectorXd& phi);
+// The classifier of every modal analysis (fem/mode_classification.hpp).
+using fem::classify_mode;
+using fem::EnergyShares;
 
 struct CriticalSpeed {
   int mode = 0;  // 1-based mode index
