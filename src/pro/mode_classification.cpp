@@ -21,6 +21,7 @@ std::vector<CriticalSpeed> critical_speeds(const std::vector<double>& frequencie
       c.label = "1x (imbalance, whirl, bend)";
     } else {
       if (bit_multiple <= 0) continue;
+      c.excitation = basic::Excitation::kBitPass;
       c.multiple = bit_multiple;
       c.label = bit_label;
     }

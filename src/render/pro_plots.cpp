@@ -118,14 +118,10 @@ std::vector<PlotSpec> statics_modal_plots(const model::Study& study, const pro::
   along(shapes, study, length, system);
   if (!r.report.ok()) shapes.title += ": " + r.report.message;
 
-  std::vector<CriticalSpeed> speeds;
-  for (const pro::CriticalSpeed& c : r.critical_speeds) {
-    speeds.push_back({c.label, 2.0 * units::kPi * c.frequency_hz, c.multiple});
-  }
   model::Range range = study.ranges.rotary_speed;
   range.from = 0.0;
   range.to = std::max({range.to, 1.5 * study.operating.rotary_speed, 100.0 * units::kRpm});
-  PlotSpec chart = critical_speed_plot(speeds, range, study.operating.rotary_speed,
+  PlotSpec chart = critical_speed_plot(r.critical_speeds, range, study.operating.rotary_speed,
                                        study.analysis.modal.avoid_band);
   chart.title = "Critical speeds about the static state";
   // Overlapping avoid bands merged, so that the shade does not darken where they overlap.

@@ -49,7 +49,7 @@ PlotSpec mode_shape_plot(const std::vector<ModeCurve>& modes,
   return spec;
 }
 
-PlotSpec critical_speed_plot(const std::vector<CriticalSpeed>& speeds,
+PlotSpec critical_speed_plot(const std::vector<basic::CriticalSpeed>& speeds,
                              const model::Range& speed_range, double operating_speed,
                              double band_fraction) {
   PlotSpec spec;
@@ -61,19 +61,18 @@ PlotSpec critical_speed_plot(const std::vector<CriticalSpeed>& speeds,
   spec.x.max = speed_range.to / units::kRpm;
   // One series per excitation multiple, so the legend says which excitation a stem belongs to.
   std::map<int, Series> by_multiple;
-  for (const CriticalSpeed& c : speeds) {
-    const double rpm = c.critical_speed() / units::kRpm;
+  for (const basic::CriticalSpeed& c : speeds) {
+    const double rpm = c.rpm;
     // Critical speeds whose band lies wholly outside the chart's speed range are left out.
     if (rpm * (1.0 + band_fraction) < *spec.x.min || rpm * (1.0 - band_fraction) > *spec.x.max) {
       continue;
     }
-    Series& s = by_multiple[c.excitation_multiple];
+    Series& s = by_multiple[c.multiple];
     s.x.push_back(rpm);
-    s.y.push_back(c.natural_frequency / units::kHertz);
+    s.y.push_back(c.frequency_hz);
     spec.bands.push_back(
         {PlotAxisId::kX, rpm * (1.0 - band_fraction), rpm * (1.0 + band_fraction), "", kBandColor});
-    spec.annotations.push_back(
-        {rpm, c.natural_frequency / units::kHertz, c.label + " " + num(rpm) + " rpm", false});
+    spec.annotations.push_back({rpm, c.frequency_hz, c.label + " " + num(rpm) + " rpm", false});
   }
   int i = 0;
   for (auto& [k, s] : by_multiple) {

@@ -42,7 +42,8 @@ TEST(Headless, RowsAreTopFirst) {
 
 TEST(Headless, FramesAreDeterministic) {
   const model::Study s = ts::motor_bha_study();
-  const std::vector<PlotSpec> panels = draw_results(*find_plot("bha"), s, {}, units::UnitSystem::kOilfield);
+  const std::vector<PlotSpec> panels =
+      draw_results(*find_plot("bha"), s, {}, units::UnitSystem::kOilfield);
   const Image a = render_panels(panels, 400, 300);
   const Image b = render_panels(panels, 400, 300);
   EXPECT_EQ(a.rgba, b.rgba);
@@ -50,7 +51,8 @@ TEST(Headless, FramesAreDeterministic) {
 
 TEST(Headless, BhaPlotShowsSeriesSchematicAndText) {
   const model::Study s = ts::motor_bha_study();
-  const std::vector<PlotSpec> panels = draw_results(*find_plot("bha"), s, {}, units::UnitSystem::kOilfield);
+  const std::vector<PlotSpec> panels =
+      draw_results(*find_plot("bha"), s, {}, units::UnitSystem::kOilfield);
   const Image img = render_panels(panels, 900, 500);
   ASSERT_EQ(img.width, 900);
   ASSERT_EQ(img.height, 500);
@@ -71,8 +73,8 @@ TEST(Headless, BhaPlotShowsSeriesSchematicAndText) {
 
 TEST(Headless, WellPlotTwoPanels) {
   const model::Study s = ts::motor_bha_study();
-  const Image img =
-      render_panels(draw_results(*find_plot("well"), s, {}, units::UnitSystem::kOilfield), 1000, 450);
+  const Image img = render_panels(
+      draw_results(*find_plot("well"), s, {}, units::UnitSystem::kOilfield), 1000, 450);
   // The well path is drawn in both halves.
   EXPECT_GT(count_color(img, series_color(0), 20, {0, 0, 500, 450}), 200);
   EXPECT_GT(count_color(img, series_color(0), 20, {500, 0, 1000, 450}), 200);
@@ -81,9 +83,17 @@ TEST(Headless, WellPlotTwoPanels) {
 
 TEST(Headless, ResultBuildersRender) {
   const model::Study s = ts::motor_bha_study();
-  const double f = units::kHertz;
-  const std::vector<CriticalSpeed> speeds = {
-      {"M1", 1.6 * f, 1}, {"M2", 3.1 * f, 1}, {"M1", 1.6 * f, 6}};
+  // Natural frequency f [Hz] excited k times per revolution: critical at 60 f / k rpm.
+  auto speed = [](const char* label, double f, int k) {
+    basic::CriticalSpeed c;
+    c.label = label;
+    c.frequency_hz = f;
+    c.multiple = k;
+    c.rpm = 60.0 * f / k;
+    return c;
+  };
+  const std::vector<basic::CriticalSpeed> speeds = {speed("M1", 1.6, 1), speed("M2", 3.1, 1),
+                                                    speed("M1", 1.6, 6)};
   const PlotSpec spec =
       critical_speed_plot(speeds, s.ranges.rotary_speed, s.operating.rotary_speed, 0.15);
   const Image img = render_panels({spec}, 800, 450);

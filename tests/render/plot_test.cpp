@@ -96,8 +96,14 @@ TEST(WellPlots, OilfieldUnitsMarksAndEmptySurvey) {
 }
 
 TEST(ResultPlots, CriticalSpeedsInRpmWithBands) {
-  const double f1 = 2.0 * units::kHertz;  // 2 Hz natural frequency
-  const std::vector<CriticalSpeed> speeds = {{"Mode 1", f1, 1}, {"Mode 1", f1, 6}};
+  // 2 Hz natural frequency excited once and six times per revolution: 120 and 20 rpm.
+  std::vector<basic::CriticalSpeed> speeds(2);
+  for (int i = 0; i < 2; ++i) {
+    speeds[i].label = "Mode 1";
+    speeds[i].frequency_hz = 2.0;
+    speeds[i].multiple = i == 0 ? 1 : 6;
+    speeds[i].rpm = 60.0 * 2.0 / speeds[i].multiple;
+  }
   const model::Range range{30.0 * units::kRpm, 200.0 * units::kRpm, 10};
   const PlotSpec spec = critical_speed_plot(speeds, range, 80.0 * units::kRpm, 0.15);
   EXPECT_EQ(spec.x.unit, "rpm");

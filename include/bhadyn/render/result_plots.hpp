@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "bhadyn/basic/critical_speeds.hpp"
 #include "bhadyn/model/operating.hpp"
 #include "bhadyn/model/units.hpp"
 #include "bhadyn/render/plot.hpp"
@@ -26,17 +27,11 @@ struct ModeCurve {
 PlotSpec mode_shape_plot(const std::vector<ModeCurve>& modes,
                          const std::optional<BhaSchematic>& schematic, units::UnitSystem system);
 
-// A natural frequency excited k times per revolution: critical at omega / k.
-struct CriticalSpeed {
-  std::string label;               // "Mode 2 lateral"
-  double natural_frequency = 0.0;  // [rad/s]
-  int excitation_multiple = 1;     // k
-  double critical_speed() const { return natural_frequency / excitation_multiple; }  // [rad/s]
-};
 // Critical-speed chart: x = rotary speed [rpm] over `speed_range` [rad/s], a stem per critical
-// speed at the height of its natural frequency [Hz], a shaded avoid band of +-band_fraction
-// around each, and the operating speed.
-PlotSpec critical_speed_plot(const std::vector<CriticalSpeed>& speeds,
+// speed (basic::CriticalSpeed: rpm = 60 f / k) at the height of its natural frequency [Hz], one
+// series per multiple k, a shaded avoid band of +-band_fraction around each, and the operating
+// speed.
+PlotSpec critical_speed_plot(const std::vector<basic::CriticalSpeed>& speeds,
                              const model::Range& speed_range, double operating_speed,
                              double band_fraction);
 
