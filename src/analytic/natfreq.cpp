@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "bhadyn/model/bha.hpp"
+#include "bhadyn/model/bit_excitation.hpp"
 #include "bhadyn/model/error.hpp"
 #include "bhadyn/model/section.hpp"
 #include "bhadyn/model/units.hpp"
@@ -179,15 +180,12 @@ RodModel torsional_rod_model(const std::vector<NatfreqSection>& sections,
 
 std::vector<Excitation> bit_excitations(const model::Study& study) {
   std::vector<Excitation> out{{1, "1x"}};
-  for (const model::Component& c : study.bha.components) {
-    if (!c.bit) continue;
-    const int k = c.bit->excitation_multiple();
-    if (c.bit->kind == model::BitKind::kRollerCone && k > 1) {
-      out.push_back({k, std::to_string(k) + "x (roller cone)"});
-    } else if (c.bit->kind == model::BitKind::kPdc && k > 1) {
-      out.push_back({k, std::to_string(k) + "x (PDC blades)"});
-    }
-    break;
+  const model::BitExcitation bit = model::bit_excitation(study.bha);
+  const int k = bit.multiple;
+  if (bit.kind == model::BitKind::kRollerCone && k > 1) {
+    out.push_back({k, std::to_string(k) + "x (roller cone)"});
+  } else if (bit.kind == model::BitKind::kPdc && k > 1) {
+    out.push_back({k, std::to_string(k) + "x (PDC blades)"});
   }
   return out;
 }

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "bhadyn/model/bit_excitation.hpp"
 #include "bhadyn/model/error.hpp"
 #include "bhadyn/model/units.hpp"
 
@@ -73,8 +74,8 @@ struct Drive {
 
 Drive drive_of(const model::Study& study) {
   Drive d;
+  d.bit_multiple = model::bit_excitation(study.bha).multiple;
   for (const model::Component& c : study.bha.components) {
-    if (c.bit && d.bit_multiple == 0) d.bit_multiple = c.bit->excitation_multiple();
     if (c.motor && d.motor_lobes == 0) {
       d.motor_lobes = c.motor->rotor_lobes;
       // [rev/m3] x [m3/s] = rev/s -> rpm

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "bhadyn/model/bit_excitation.hpp"
 #include "bhadyn/model/error.hpp"
 #include "bhadyn/model/units.hpp"
 #include "bhadyn/pro/corotated_beam.hpp"
@@ -124,10 +125,9 @@ ExcitationSources find_excitation_sources(const StaticModel& model, const Forced
     if (k == 0) {
       for (const fem::MeshComponent& mc : mesh.components) {
         if (mc.type == model::ComponentType::kBit && mc.component.bit) {
-          k = mc.component.bit->excitation_multiple();
-          label = std::to_string(k) + "x " +
-                  (mc.component.bit->kind == model::BitKind::kRollerCone ? "roller-cone bit"
-                                                                         : "PDC blades");
+          const model::BitExcitation bit = model::bit_excitation(*mc.component.bit);
+          k = bit.multiple;
+          label = bit.label;
           break;
         }
       }

@@ -5,6 +5,7 @@
 #include <memory>
 #include <sstream>
 
+#include "bhadyn/model/bit_excitation.hpp"
 #include "bhadyn/model/error.hpp"
 #include "bhadyn/model/units.hpp"
 #include "bhadyn/pro/corotated_beam.hpp"
@@ -57,16 +58,9 @@ int bit_multiple_from_study(const model::Study& study, const ForcedOptions& o, s
     label = "bit";
     return -1;
   }
-  for (const model::Component& c : study.bha.components) {
-    if (c.type == model::ComponentType::kBit && c.bit) {
-      const int k = c.bit->excitation_multiple();
-      label = std::to_string(k) + "x " +
-              (c.bit->kind == model::BitKind::kRollerCone ? "roller-cone bit" : "PDC blades");
-      return k;
-    }
-  }
-  label = "bit";
-  return 0;
+  const model::BitExcitation bit = model::bit_excitation(study.bha);
+  label = bit.label;
+  return bit.multiple;
 }
 
 void describe_sources(const ExcitationSources& s, const ForcedOptions& o,

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "bhadyn/model/bit_excitation.hpp"
 #include "bhadyn/model/error.hpp"
 #include "bhadyn/model/units.hpp"
 
@@ -12,16 +13,9 @@ namespace bhadyn::pro {
 namespace {
 
 int bit_multiple_of(const model::Study& study, std::string& label) {
-  for (const model::Component& c : study.bha.components) {
-    if (c.type == model::ComponentType::kBit && c.bit) {
-      const int k = c.bit->excitation_multiple();
-      label = std::to_string(k) + "x " +
-              (c.bit->kind == model::BitKind::kRollerCone ? "roller-cone bit" : "PDC blades");
-      return k;
-    }
-  }
-  label = "bit";
-  return 0;
+  const model::BitExcitation bit = model::bit_excitation(study.bha);
+  label = bit.label;
+  return bit.multiple;
 }
 
 ModeShape make_shape(const fem::Mesh& mesh, const Eigen::VectorXd& phi, ModeKind kind) {
