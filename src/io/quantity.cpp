@@ -8,18 +8,13 @@
 #include <optional>
 
 #include "bhadyn/model/error.hpp"
+#include "bhadyn/model/text.hpp"
 
 namespace bhadyn::io {
 
 namespace {
 
-std::string_view trim(std::string_view s) {
-  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.front())))
-    s.remove_prefix(1);
-  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back())))
-    s.remove_suffix(1);
-  return s;
-}
+using model::trim;  // model/text.hpp
 
 // A typical value of each dimension, for error messages ("expected a length such as ...").
 std::string example_of(units::Dimension d, units::Flavour f) {

@@ -8,6 +8,7 @@
 
 #include "bhadyn/io/atomic_file.hpp"
 #include "bhadyn/model/error.hpp"
+#include "bhadyn/model/text.hpp"
 
 namespace bhadyn::io {
 
@@ -15,13 +16,7 @@ namespace {
 
 using D = units::Dimension;
 
-std::string_view trim(std::string_view s) {
-  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.front())))
-    s.remove_prefix(1);
-  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back())))
-    s.remove_suffix(1);
-  return s;
-}
+using model::trim;  // model/text.hpp
 
 std::string lower(std::string_view s) {
   std::string out(s);

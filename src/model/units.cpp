@@ -4,6 +4,7 @@
 #include <cctype>
 
 #include "bhadyn/model/error.hpp"
+#include "bhadyn/model/text.hpp"
 
 namespace bhadyn::units {
 
@@ -175,16 +176,8 @@ const std::vector<UnitDef>& unit_table() {
   return table;
 }
 
-namespace {
-std::string_view trim(std::string_view s) {
-  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.front()))) s.remove_prefix(1);
-  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) s.remove_suffix(1);
-  return s;
-}
-}  // namespace
-
 std::optional<UnitDef> find_unit(std::string_view spelling) {
-  spelling = trim(spelling);
+  spelling = model::trim(spelling);
   for (const UnitDef& u : unit_table()) {
     if (u.name == spelling) return u;
   }
