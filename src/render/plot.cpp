@@ -5,25 +5,19 @@
 #include <cmath>
 #include <limits>
 
+#include "plot_parts.hpp"
+
 namespace bhadyn::render {
 
 // [SECTION] primitives -----------------------------------------------------------------------
 
 namespace {
 
-struct Pen {
-  ImDrawList* draw;
-  ImFont* font;
-  float size;
-  float scale;
-  ImVec2 text_size(const std::string& s) const {
-    return font->CalcTextSizeA(size, std::numeric_limits<float>::max(), 0.0f, s.c_str());
-  }
-  void text(ImVec2 pos, Rgba c, const std::string& s, float font_size = 0.0f) const {
-    draw->AddText(font, font_size > 0.0f ? font_size : size,
-                  ImVec2(std::round(pos.x), std::round(pos.y)), pack(c), s.c_str());
-  }
-};
+using detail::LabelPlacement;
+using detail::LabelRequest;
+using detail::LegendItem;
+using detail::PanelMetrics;
+using detail::Pen;
 
 // A polyline, solid or broken into dashes that continue across vertices.
 void stroke(ImDrawList* draw, const std::vector<ImVec2>& raw, Rgba c, float width, Dash dash,
@@ -89,36 +83,6 @@ void marker(ImDrawList* draw, ImVec2 p, MarkerShape shape, float r, Rgba c) {
   }
 }
 
-Rgba color_of(const Series& s, int position) {
-  if (s.color) return *s.color;
-  return series_color(s.color_index >= 0 ? s.color_index : position);
-}
-
-bool overlaps(ImVec2 a0, ImVec2 a1, ImVec2 b0, ImVec2 b1) {
-  return a0.x < b1.x && b0.x < a1.x && a0.y < b1.y && b0.y < a1.y;
-}
-
-// A legend entry: a series, a shaded area, or a label that found no room on the plot.
-struct LegendItem {
-  enum Kind { kSeries, kFill, kLine, kDot } kind = kSeries;
-  std::string text;
-  Rgba color;
-  const Series* series = nullptr;  // kSeries
-  Dash dash = Dash::kSolid;        // kLine
-};
-
-// A label waiting for a place: what it labels, where (pixels) and its size.
-struct LabelRequest {
-  enum Kind { kAnnotation, kVerticalLine, kHorizontalLine, kXBand, kYBand } kind = kAnnotation;
-  std::string text;
-  Rgba color;
-  Dash dash = Dash::kSolid;
-  ImVec2 at;    // the point, a point of the line, or the band's centre
-  ImVec2 size;  // text size
-  bool dot = false;
-  Rgba band_color = kBandColor;
-};
-
 // A reversed axis is drawn by swapping the ends of its visible range.
 void orient(double& lo, double& hi, bool reversed) {
   if (reversed) std::swap(lo, hi);
@@ -128,95 +92,114 @@ void orient(double& lo, double& hi, bool reversed) {
 
 // [SECTION] draw_plot ------------------------------------------------------------------------
 
-PlotLayout draw_plot(ImDrawList* draw, ImVec2 min, ImVec2 max, const PlotSpec& spec,
-                     const PlotStyle& style) {
+namespace {
+
+PanelMetrics metrics_of(ImDrawList* draw, const PlotStyle& style) {
   ImFont* font = style.font != nullptr ? style.font : ImGui::GetFont();
   const float fs = style.font_size > 0.0f ? style.font_size : font->FontSize;
-  const float title_fs = style.title_font_size > 0.0f ? style.title_font_size : 1.15f * fs;
   const float s = style.scale;
-  const Pen pen{draw, font, fs, s};
-  const float pad = 6.0f * s;
-  const float tick_len = 5.0f * s;
+  return PanelMetrics{Pen{draw, font, fs, s},
+                      fs,
+                      style.title_font_size > 0.0f ? style.title_font_size : 1.15f * fs,
+                      s,
+                      6.0f * s,
+                      5.0f * s,
+                      26.0f * s,
+                      fs + 3.0f * s,
+                      fs + 2.0f * s};
+}
 
-  draw->AddRectFilled(min, max, pack(kPlotBackground));
-  draw->PushClipRect(min, max, true);
+// The legend goes outside, right of the data area, when asked or (kAuto) when it is tall,
+// unless that would leave the data less than 60 % of the panel's width. Returns the width it
+// takes there (0 inside).
+float outside_legend_width(const PlotSpec& spec, const PanelMetrics& m, ImVec2 min, ImVec2 max) {
+  int n = 0;
+  float w = 0.0f;
+  for (const Series& ser : spec.series) {
+    if (ser.label.empty()) continue;
+    ++n;
+    w = std::max(w, m.pen.text_size(ser.label).x);
+  }
+  for (const FillBetween& f : spec.fills) {
+    if (f.label.empty()) continue;
+    ++n;
+    w = std::max(w, m.pen.text_size(f.label).x);
+  }
+  const float h = m.legend_row * static_cast<float>(n) + m.pad;
+  const float outside_w = w + m.swatch + 4.0f * m.pad;
+  const bool outside =
+      spec.legend == LegendPosition::kOutsideRight ||
+      (spec.legend == LegendPosition::kAuto && h > 0.4f * (max.y - min.y - 4.0f * m.fs) &&
+       outside_w < 0.4f * (max.x - min.x));
+  return outside ? outside_w : 0.0f;
+}
 
+// Widens the range of the axis with less data per pixel, so that both scales match.
+void equalise_aspect(AxisRange& xr, AxisRange& yr, const PlotLayout& L, int x_target,
+                     int y_target) {
+  const double w = L.area_max.x - L.area_min.x;
+  const double h = L.area_max.y - L.area_min.y;
+  const double sx = (xr.hi - xr.lo) / w;
+  const double sy = (yr.hi - yr.lo) / h;
+  if (sx > sy) {
+    const double c = 0.5 * (yr.lo + yr.hi);
+    yr.lo = c - 0.5 * sx * h;
+    yr.hi = c + 0.5 * sx * h;
+    yr.ticks = nice_ticks(yr.lo, yr.hi, y_target);
+  } else {
+    const double c = 0.5 * (xr.lo + xr.hi);
+    xr.lo = c - 0.5 * sy * w;
+    xr.hi = c + 0.5 * sy * w;
+    xr.ticks = nice_ticks(xr.lo, xr.hi, x_target);
+  }
+  auto keep_inside = [](TickSet& t, double lo, double hi) {
+    std::vector<double> v;
+    for (double x : t.values) {
+      if (x >= lo - 1e-9 * t.step && x <= hi + 1e-9 * t.step) v.push_back(x);
+    }
+    t.values = v;
+  };
+  keep_inside(xr.ticks, xr.lo, xr.hi);
+  keep_inside(yr.ticks, yr.lo, yr.hi);
+}
+
+// The frame of a panel: data area, ranges and ticks, and what sits around the data area.
+struct Frame {
+  PlotLayout L;
+  bool legend_outside = false;
+  float strip_h = 0.0f;  // [px] schematic strip under the x axis
+};
+
+// Margins: title and y-axis title on top, tick labels left, schematic + labels + x title below,
+// the legend (outside) and the colour bar right.
+Frame layout_panel(const PlotSpec& spec, const PanelMetrics& m, ImVec2 min, ImVec2 max) {
   // Tick targets from the space available (about one label per 90 px across, 45 px up).
-  const int x_target = std::clamp(static_cast<int>((max.x - min.x) / (90.0f * s)), 3, 10);
-  const int y_target = std::clamp(static_cast<int>((max.y - min.y) / (45.0f * s)), 3, 10);
+  const int x_target = std::clamp(static_cast<int>((max.x - min.x) / (90.0f * m.s)), 3, 10);
+  const int y_target = std::clamp(static_cast<int>((max.y - min.y) / (45.0f * m.s)), 3, 10);
   AxisRange xr = axis_range(spec, PlotAxisId::kX, x_target);
   AxisRange yr = axis_range(spec, PlotAxisId::kY, y_target);
 
-  // Margins: title and y-axis title on top, tick labels left, schematic + labels + x title below.
   float y_label_w = 0.0f;
   for (double v : yr.ticks.values) {
-    y_label_w = std::max(y_label_w, pen.text_size(format_tick(v, yr.ticks.step)).x);
+    y_label_w = std::max(y_label_w, m.pen.text_size(format_tick(v, yr.ticks.step)).x);
   }
-  const float top = pad + (spec.title.empty() ? 0.0f : title_fs + pad) + fs + pad;
-  const float left = pad + y_label_w + tick_len + pad;
-  float right = 2.0f * pad + 0.5f * pen.text_size(format_tick(xr.hi, xr.ticks.step)).x;
-  // A tall legend goes outside, right of the data area, which then gives up the width.
-  bool legend_outside = spec.legend == LegendPosition::kOutsideRight;
-  {
-    int n = 0;
-    float w = 0.0f;
-    for (const Series& ser : spec.series) {
-      if (ser.label.empty()) continue;
-      ++n;
-      w = std::max(w, pen.text_size(ser.label).x);
-    }
-    for (const FillBetween& f : spec.fills) {
-      if (f.label.empty()) continue;
-      ++n;
-      w = std::max(w, pen.text_size(f.label).x);
-    }
-    const float h = (fs + 3.0f * s) * static_cast<float>(n) + pad;
-    // ... unless that would leave the data less than 60 % of the panel's width.
-    const float outside_w = w + 26.0f * s + 4.0f * pad;
-    if (spec.legend == LegendPosition::kAuto && h > 0.4f * (max.y - min.y - 4.0f * fs) &&
-        outside_w < 0.4f * (max.x - min.x)) {
-      legend_outside = true;
-    }
-    if (legend_outside) right += outside_w;
-  }
-  if (spec.heat_map) right += color_bar_width(*spec.heat_map, font, fs, s);
-  const float strip_h = spec.schematic ? std::max(36.0f * s, 0.16f * (max.y - min.y)) : 0.0f;
-  const float bottom = strip_h + tick_len + fs + pad + fs + 2.0f * pad;
+  const float top = m.pad + (spec.title.empty() ? 0.0f : m.title_fs + m.pad) + m.fs + m.pad;
+  const float left = m.pad + y_label_w + m.tick_len + m.pad;
+  float right = 2.0f * m.pad + 0.5f * m.pen.text_size(format_tick(xr.hi, xr.ticks.step)).x;
+  Frame f;
+  const float outside_w = outside_legend_width(spec, m, min, max);
+  f.legend_outside = outside_w > 0.0f;
+  right += outside_w;
+  if (spec.heat_map) right += color_bar_width(*spec.heat_map, m.pen.font, m.fs, m.s);
+  f.strip_h = spec.schematic ? std::max(36.0f * m.s, 0.16f * (max.y - min.y)) : 0.0f;
+  const float bottom = f.strip_h + m.tick_len + m.fs + m.pad + m.fs + 2.0f * m.pad;
 
-  PlotLayout L;
+  PlotLayout& L = f.L;
   L.area_min = ImVec2(std::round(min.x + left), std::round(min.y + top));
   L.area_max = ImVec2(std::round(max.x - right), std::round(max.y - bottom));
   L.area_max.x = std::max(L.area_max.x, L.area_min.x + 10.0f);
   L.area_max.y = std::max(L.area_max.y, L.area_min.y + 10.0f);
-
-  if (spec.equal_aspect) {
-    // Widen the range of the axis with more data per pixel less, so both scales match.
-    const double w = L.area_max.x - L.area_min.x;
-    const double h = L.area_max.y - L.area_min.y;
-    const double sx = (xr.hi - xr.lo) / w;
-    const double sy = (yr.hi - yr.lo) / h;
-    if (sx > sy) {
-      const double c = 0.5 * (yr.lo + yr.hi);
-      yr.lo = c - 0.5 * sx * h;
-      yr.hi = c + 0.5 * sx * h;
-      const AxisRange t = {yr.lo, yr.hi, nice_ticks(yr.lo, yr.hi, y_target)};
-      yr.ticks = t.ticks;
-    } else {
-      const double c = 0.5 * (xr.lo + xr.hi);
-      xr.lo = c - 0.5 * sy * w;
-      xr.hi = c + 0.5 * sy * w;
-      xr.ticks = nice_ticks(xr.lo, xr.hi, x_target);
-    }
-    auto keep_inside = [](TickSet& t, double lo, double hi) {
-      std::vector<double> v;
-      for (double x : t.values) {
-        if (x >= lo - 1e-9 * t.step && x <= hi + 1e-9 * t.step) v.push_back(x);
-      }
-      t.values = v;
-    };
-    keep_inside(xr.ticks, xr.lo, xr.hi);
-    keep_inside(yr.ticks, yr.lo, yr.hi);
-  }
+  if (spec.equal_aspect) equalise_aspect(xr, yr, L, x_target, y_target);
   L.x_ticks = xr.ticks;
   L.y_ticks = yr.ticks;
   L.x_min = xr.lo;
@@ -225,20 +208,22 @@ PlotLayout draw_plot(ImDrawList* draw, ImVec2 min, ImVec2 max, const PlotSpec& s
   L.y_max = yr.hi;
   orient(L.x_min, L.x_max, spec.x.reversed);
   orient(L.y_min, L.y_max, spec.y.reversed);
+  return f;
+}
 
-  const ImVec2 a0 = L.area_min;
-  const ImVec2 a1 = L.area_max;
-
-  // Titles.
-  float y_cursor = min.y + pad;
+// The title (set smaller, down to the body size, then cut with "..." when wider than the panel)
+// and the y-axis title under it.
+void draw_titles(const PlotSpec& spec, const PlotLayout& L, const PanelMetrics& m, ImVec2 min,
+                 ImVec2 max) {
+  ImFont* font = m.pen.font;
+  float y_cursor = min.y + m.pad;
   if (!spec.title.empty()) {
-    // A title wider than the panel is set smaller (down to the body size), then cut with "...".
-    const float room = max.x - min.x - 2.0f * pad;
-    float tfs = title_fs;
+    const float room = max.x - min.x - 2.0f * m.pad;
+    float tfs = m.title_fs;
     std::string title = spec.title;
     ImVec2 ts = font->CalcTextSizeA(tfs, 1e9f, 0.0f, title.c_str());
     if (ts.x > room) {
-      tfs = std::max(fs, tfs * room / ts.x);
+      tfs = std::max(m.fs, tfs * room / ts.x);
       ts = font->CalcTextSizeA(tfs, 1e9f, 0.0f, title.c_str());
     }
     while (ts.x > room && title.size() > 4) {
@@ -246,15 +231,18 @@ PlotLayout draw_plot(ImDrawList* draw, ImVec2 min, ImVec2 max, const PlotSpec& s
               "...";
       ts = font->CalcTextSizeA(tfs, 1e9f, 0.0f, title.c_str());
     }
-    const float cx = std::clamp(0.5f * (a0.x + a1.x) - 0.5f * ts.x, min.x + pad,
-                                std::max(min.x + pad, max.x - pad - ts.x));
-    pen.text(ImVec2(cx, y_cursor), kTextColor, title, tfs);
-    y_cursor += title_fs + pad;
+    const float cx = std::clamp(0.5f * (L.area_min.x + L.area_max.x) - 0.5f * ts.x, min.x + m.pad,
+                                std::max(min.x + m.pad, max.x - m.pad - ts.x));
+    m.pen.text(ImVec2(cx, y_cursor), kTextColor, title, tfs);
+    y_cursor += m.title_fs + m.pad;
   }
-  pen.text(ImVec2(min.x + pad, y_cursor), kTextColor, spec.y.title());
+  m.pen.text(ImVec2(min.x + m.pad, y_cursor), kTextColor, spec.y.title());
+}
 
-  // Bands (behind everything), then the grid.
-  draw->PushClipRect(a0, a1, true);
+// Behind the data: bands, areas between curves, the heat map, the grid.
+void draw_background(ImDrawList* draw, const PlotSpec& spec, const PlotLayout& L, float s) {
+  const ImVec2 a0 = L.area_min;
+  const ImVec2 a1 = L.area_max;
   for (const Band& b : spec.bands) {
     if (b.axis == PlotAxisId::kX) {
       const float p0 = L.to_pixels(b.from, 0).x;
@@ -270,24 +258,22 @@ PlotLayout draw_plot(ImDrawList* draw, ImVec2 min, ImVec2 max, const PlotSpec& s
   }
   // Areas between curves, one convex quad per segment (no anti-aliased fringe, so that
   // neighbouring quads do not show seams through the translucent colour).
-  {
-    const ImDrawListFlags flags = draw->Flags;
-    draw->Flags &= ~ImDrawListFlags_AntiAliasedFill;
-    for (const FillBetween& f : spec.fills) {
-      const std::size_t n = std::min({f.x.size(), f.lower.size(), f.upper.size()});
-      for (std::size_t k = 1; k < n; ++k) {
-        if (!std::isfinite(f.x[k - 1] + f.x[k] + f.lower[k - 1] + f.lower[k] + f.upper[k - 1] +
-                           f.upper[k])) {
-          continue;
-        }
-        const ImVec2 q[4] = {L.to_pixels(f.x[k - 1], f.lower[k - 1]),
-                             L.to_pixels(f.x[k], f.lower[k]), L.to_pixels(f.x[k], f.upper[k]),
-                             L.to_pixels(f.x[k - 1], f.upper[k - 1])};
-        draw->AddConvexPolyFilled(q, 4, pack(f.color));
+  const ImDrawListFlags flags = draw->Flags;
+  draw->Flags &= ~ImDrawListFlags_AntiAliasedFill;
+  for (const FillBetween& f : spec.fills) {
+    const std::size_t n = std::min({f.x.size(), f.lower.size(), f.upper.size()});
+    for (std::size_t k = 1; k < n; ++k) {
+      if (!std::isfinite(f.x[k - 1] + f.x[k] + f.lower[k - 1] + f.lower[k] + f.upper[k - 1] +
+                         f.upper[k])) {
+        continue;
       }
+      const ImVec2 q[4] = {L.to_pixels(f.x[k - 1], f.lower[k - 1]), L.to_pixels(f.x[k], f.lower[k]),
+                           L.to_pixels(f.x[k], f.upper[k]),
+                           L.to_pixels(f.x[k - 1], f.upper[k - 1])};
+      draw->AddConvexPolyFilled(q, 4, pack(f.color));
     }
-    draw->Flags = flags;
   }
+  draw->Flags = flags;
   if (spec.heat_map) draw_heat_map(draw, L, *spec.heat_map, s);
   if (spec.grid && !spec.heat_map) {
     for (double v : L.x_ticks.values) {
@@ -299,347 +285,98 @@ PlotLayout draw_plot(ImDrawList* draw, ImVec2 min, ImVec2 max, const PlotSpec& s
       draw->AddLine(ImVec2(a0.x, py), ImVec2(a1.x, py), pack(kGridColor), 1.0f);
     }
   }
+}
 
-  // Reference lines.
+// One series: lines broken at non-finite values, markers, or stems from zero.
+void draw_series(ImDrawList* draw, const Series& ser, Rgba c, const PlotLayout& L, float s) {
+  const std::size_t n = std::min(ser.x.size(), ser.y.size());
+  std::vector<ImVec2> pts;                   // all finite points
+  std::vector<std::vector<ImVec2>> runs(1);  // lines, broken at non-finite values
+  pts.reserve(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    if (std::isfinite(ser.x[k]) && std::isfinite(ser.y[k])) {
+      pts.push_back(L.to_pixels(ser.x[k], ser.y[k]));
+      runs.back().push_back(pts.back());
+    } else if (!runs.back().empty()) {
+      runs.emplace_back();
+    }
+  }
+  const float lw = ser.line_width * s;
+  const float mr = ser.marker_size * s;
+  switch (ser.style) {
+    case SeriesStyle::kLine:
+      for (const std::vector<ImVec2>& run : runs)
+        stroke(draw, run, c, lw, ser.dash, s);
+      break;
+    case SeriesStyle::kMarkers:
+      for (const ImVec2& p : pts)
+        marker(draw, p, ser.marker, mr, c);
+      break;
+    case SeriesStyle::kLineMarkers:
+      for (const std::vector<ImVec2>& run : runs)
+        stroke(draw, run, c, lw, ser.dash, s);
+      for (const ImVec2& p : pts)
+        marker(draw, p, ser.marker, mr, c);
+      break;
+    case SeriesStyle::kStems: {
+      const double base = std::clamp(0.0, std::min(L.y_min, L.y_max), std::max(L.y_min, L.y_max));
+      for (std::size_t k = 0; k < n; ++k) {
+        const ImVec2 p = L.to_pixels(ser.x[k], ser.y[k]);
+        const ImVec2 b = L.to_pixels(ser.x[k], base);
+        stroke(draw, {b, p}, c, lw, ser.dash, s);
+        marker(draw, p, ser.marker, mr, c);
+      }
+      break;
+    }
+  }
+}
+
+// Reference lines, then the series.
+void draw_data(ImDrawList* draw, const PlotSpec& spec, const PlotLayout& L, float s) {
   for (const MarkerLine& l : spec.lines) {
     std::vector<ImVec2> pts;
     if (l.axis == PlotAxisId::kX) {
       const float px = L.to_pixels(l.value, 0).x;
-      pts = {ImVec2(px, a0.y), ImVec2(px, a1.y)};
+      pts = {ImVec2(px, L.area_min.y), ImVec2(px, L.area_max.y)};
     } else {
       const float py = L.to_pixels(0, l.value).y;
-      pts = {ImVec2(a0.x, py), ImVec2(a1.x, py)};
+      pts = {ImVec2(L.area_min.x, py), ImVec2(L.area_max.x, py)};
     }
     stroke(draw, pts, l.color, 1.5f * s, l.dash, s);
   }
-
-  // Series.
   for (std::size_t i = 0; i < spec.series.size(); ++i) {
-    const Series& ser = spec.series[i];
-    const Rgba c = color_of(ser, static_cast<int>(i));
-    const std::size_t n = std::min(ser.x.size(), ser.y.size());
-    std::vector<ImVec2> pts;                   // all finite points
-    std::vector<std::vector<ImVec2>> runs(1);  // lines, broken at non-finite values
-    pts.reserve(n);
-    for (std::size_t k = 0; k < n; ++k) {
-      if (std::isfinite(ser.x[k]) && std::isfinite(ser.y[k])) {
-        pts.push_back(L.to_pixels(ser.x[k], ser.y[k]));
-        runs.back().push_back(pts.back());
-      } else if (!runs.back().empty()) {
-        runs.emplace_back();
-      }
-    }
-    const float lw = ser.line_width * s;
-    const float mr = ser.marker_size * s;
-    switch (ser.style) {
-      case SeriesStyle::kLine:
-        for (const std::vector<ImVec2>& run : runs)
-          stroke(draw, run, c, lw, ser.dash, s);
-        break;
-      case SeriesStyle::kMarkers:
-        for (const ImVec2& p : pts)
-          marker(draw, p, ser.marker, mr, c);
-        break;
-      case SeriesStyle::kLineMarkers:
-        for (const std::vector<ImVec2>& run : runs)
-          stroke(draw, run, c, lw, ser.dash, s);
-        for (const ImVec2& p : pts)
-          marker(draw, p, ser.marker, mr, c);
-        break;
-      case SeriesStyle::kStems: {
-        const double base = std::clamp(0.0, std::min(L.y_min, L.y_max), std::max(L.y_min, L.y_max));
-        for (std::size_t k = 0; k < n; ++k) {
-          const ImVec2 p = L.to_pixels(ser.x[k], ser.y[k]);
-          const ImVec2 b = L.to_pixels(ser.x[k], base);
-          stroke(draw, {b, p}, c, lw, ser.dash, s);
-          marker(draw, p, ser.marker, mr, c);
-        }
-        break;
-      }
-    }
+    draw_series(draw, spec.series[i], detail::color_of(spec.series[i], static_cast<int>(i)), L, s);
   }
+}
 
-  // Legend entries: the labelled series and fills, then labels that found no room on the plot.
-  std::vector<LegendItem> items;
-  const bool show_legend = spec.legend != LegendPosition::kNone;
-  for (std::size_t i = 0; i < spec.series.size() && show_legend; ++i) {
-    const Series& ser = spec.series[i];
-    if (!ser.label.empty()) {
-      items.push_back({LegendItem::kSeries, ser.label, color_of(ser, static_cast<int>(i)), &ser});
-    }
-  }
-  for (const FillBetween& f : spec.fills) {
-    if (!f.label.empty() && show_legend) items.push_back({LegendItem::kFill, f.label, f.color});
-  }
-  for (const Band& b : spec.bands) {
-    const bool dup = std::any_of(items.begin(), items.end(),
-                                 [&](const LegendItem& it) { return it.text == b.legend; });
-    if (!b.legend.empty() && show_legend && !dup) {
-      items.push_back({LegendItem::kFill, b.legend, b.color});
-    }
-  }
-  const std::size_t fixed_items = items.size();
-  const float swatch = 26.0f * s;
-  const float legend_row = fs + 3.0f * s;
-  const float row_h = fs + 2.0f * s;
-
-  // The labels to place, in priority order: annotations (tied to a point), vertical and
-  // horizontal reference-line labels, band labels.
-  std::vector<LabelRequest> requests;
-  for (const Annotation& a : spec.annotations) {
-    if (a.text.empty()) continue;
-    requests.push_back({LabelRequest::kAnnotation, a.text, a.color, Dash::kSolid,
-                        L.to_pixels(a.x, a.y), pen.text_size(a.text), a.dot});
-  }
-  for (PlotAxisId axis : {PlotAxisId::kX, PlotAxisId::kY}) {
-    for (const MarkerLine& l : spec.lines) {
-      if (l.axis != axis || l.label.empty()) continue;
-      const ImVec2 at = L.to_pixels(axis == PlotAxisId::kX ? l.value : L.x_min,
-                                    axis == PlotAxisId::kY ? l.value : L.y_min);
-      requests.push_back(
-          {axis == PlotAxisId::kX ? LabelRequest::kVerticalLine : LabelRequest::kHorizontalLine,
-           l.label, l.color.with_alpha(255), l.dash, at, pen.text_size(l.label)});
-    }
-  }
-  for (const Band& b : spec.bands) {
-    if (b.label.empty()) continue;
-    LabelRequest r{b.axis == PlotAxisId::kX ? LabelRequest::kXBand : LabelRequest::kYBand,
-                   b.label,
-                   kTextColor,
-                   Dash::kSolid,
-                   {},
-                   pen.text_size(b.label)};
-    const ImVec2 p0 = L.to_pixels(b.from, b.from);
-    const ImVec2 p1 = L.to_pixels(b.to, b.to);
-    r.at = ImVec2(0.5f * (p0.x + p1.x), 0.5f * (p0.y + p1.y));
-    r.band_color = b.color;
-    requests.push_back(r);
-  }
-
-  // Candidate boxes (top-left corners) of a label, best first.
-  auto candidates = [&](const LabelRequest& r) {
-    std::vector<std::pair<ImVec2, bool>> c;  // position, needs a leader line
-    const ImVec2 t = r.size;
-    const float g = 5.0f * s;
-    switch (r.kind) {
-      case LabelRequest::kAnnotation:
-        c.push_back({ImVec2(r.at.x + g, r.at.y - t.y - 3.0f * s), false});
-        c.push_back({ImVec2(r.at.x + g, r.at.y + 3.0f * s), false});
-        c.push_back({ImVec2(r.at.x - g - t.x, r.at.y - t.y - 3.0f * s), false});
-        c.push_back({ImVec2(r.at.x - g - t.x, r.at.y + 3.0f * s), false});
-        for (int k = 1; k <= 6; ++k) {
-          const float dy = static_cast<float>(k) * row_h;
-          c.push_back({ImVec2(r.at.x + g, r.at.y - t.y - 3.0f * s - dy), true});
-          c.push_back({ImVec2(r.at.x + g, r.at.y + 3.0f * s + dy), true});
-          c.push_back({ImVec2(r.at.x - g - t.x, r.at.y - t.y - 3.0f * s - dy), true});
-          c.push_back({ImVec2(r.at.x - g - t.x, r.at.y + 3.0f * s + dy), true});
-        }
-        break;
-      case LabelRequest::kVerticalLine: {
-        const int rows = std::max(1, static_cast<int>((a1.y - a0.y) / row_h) - 1);
-        for (int k = 0; k < rows; ++k) {
-          const float y = a0.y + 2.0f * s + static_cast<float>(k) * row_h;
-          c.push_back({ImVec2(r.at.x + 3.0f * s, y), false});
-          c.push_back({ImVec2(r.at.x - 3.0f * s - t.x, y), false});
-        }
-        break;
-      }
-      case LabelRequest::kHorizontalLine:
-        for (const float x :
-             {a1.x - t.x - 4.0f * s, a0.x + 4.0f * s, 0.5f * (a0.x + a1.x) - 0.5f * t.x}) {
-          c.push_back({ImVec2(x, r.at.y - t.y - 1.0f * s), false});
-          c.push_back({ImVec2(x, r.at.y + 1.0f * s), false});
-        }
-        break;
-      case LabelRequest::kXBand: {
-        const int rows = std::max(1, static_cast<int>((a1.y - a0.y) / row_h) - 1);
-        for (int k = 0; k < rows; ++k)
-          c.push_back({ImVec2(r.at.x - 0.5f * t.x, a0.y + 2.0f * s + static_cast<float>(k) * row_h),
-                       false});
-        break;
-      }
-      case LabelRequest::kYBand:
-        for (const float x :
-             {a0.x + 4.0f * s, a1.x - t.x - 4.0f * s, 0.5f * (a0.x + a1.x) - 0.5f * t.x}) {
-          c.push_back({ImVec2(x, r.at.y - 0.5f * t.y), false});
-        }
-        break;
-    }
-    return c;
-  };
-
-  // The legend box holding the first n_items entries, in its corner.
-  auto legend_box = [&](std::size_t n_items) {
-    std::pair<ImVec2, ImVec2> box{ImVec2(0, 0), ImVec2(0, 0)};
-    if (n_items == 0) return box;
-    float w = 0.0f;
-    for (std::size_t i = 0; i < n_items; ++i)
-      w = std::max(w, pen.text_size(items[i].text).x);
-    w += swatch + 3.0f * pad;
-    const float h = legend_row * static_cast<float>(n_items) + pad;
-    const float m = 8.0f * s;
-    auto corner = [&](LegendPosition p) {
-      const bool right_side = p == LegendPosition::kTopRight || p == LegendPosition::kBottomRight;
-      const bool top_side = p == LegendPosition::kTopRight || p == LegendPosition::kTopLeft;
-      return ImVec2(right_side ? a1.x - m - w : a0.x + m, top_side ? a0.y + m : a1.y - m - h);
-    };
-    if (legend_outside) {
-      box.first = ImVec2(a1.x + 2.0f * pad, a0.y);
-      box.second = ImVec2(box.first.x + w, box.first.y + h);
-      return box;
-    }
-    // Without a legend of its own, a plot still lists the labels that found no room.
-    LegendPosition where = show_legend ? spec.legend : LegendPosition::kAuto;
-    if (where == LegendPosition::kAuto) {
-      // Count the data points (and points along segments) each candidate box would hide.
-      long best = -1;
-      for (LegendPosition p : {LegendPosition::kTopRight, LegendPosition::kTopLeft,
-                               LegendPosition::kBottomRight, LegendPosition::kBottomLeft}) {
-        const ImVec2 c0 = corner(p);
-        const ImVec2 c1(c0.x + w, c0.y + h);
-        long hidden = 0;
-        auto count = [&](ImVec2 q) {
-          if (q.x >= c0.x && q.x <= c1.x && q.y >= c0.y && q.y <= c1.y) ++hidden;
-        };
-        for (const Series& ser : spec.series) {
-          const std::size_t n = std::min(ser.x.size(), ser.y.size());
-          for (std::size_t k = 0; k < n; ++k) {
-            const ImVec2 q = L.to_pixels(ser.x[k], ser.y[k]);
-            count(q);
-            if (k > 0 && ser.style != SeriesStyle::kMarkers) {
-              const ImVec2 q0 = L.to_pixels(ser.x[k - 1], ser.y[k - 1]);
-              for (float t = 1.0f; t < 8.0f; t += 1.0f) {
-                count(ImVec2(q0.x + (q.x - q0.x) * t / 8.0f, q0.y + (q.y - q0.y) * t / 8.0f));
-              }
-            }
-            if (ser.style == SeriesStyle::kStems) {
-              const ImVec2 b = L.to_pixels(ser.x[k], 0.0);
-              for (float t = 1.0f; t < 8.0f; t += 1.0f)
-                count(ImVec2(q.x, q.y + (b.y - q.y) * t / 8.0f));
-            }
-          }
-        }
-        for (const LabelRequest& r : requests) {
-          if (r.kind != LabelRequest::kAnnotation) continue;
-          for (float t = 0.0f; t < 6.0f; t += 1.0f)
-            count(ImVec2(r.at.x + t * 12.0f * s, r.at.y - 0.5f * fs));
-        }
-        if (best < 0 || hidden < best) {
-          best = hidden;
-          where = p;
-        }
-      }
-    }
-    box.first = corner(where);
-    box.second = ImVec2(box.first.x + w, box.first.y + h);
-    return box;
-  };
-  std::vector<PlacedLabel> placed(requests.size());
-  std::vector<bool> leader(requests.size(), false);
-  // Places every label clear of the legend box [l0, l1]; returns the requests with no slot.
-  auto place_all = [&](ImVec2 l0, ImVec2 l1) {
-    std::vector<std::size_t> dropped;
-    std::vector<std::pair<ImVec2, ImVec2>> taken;
-    if (l1.x > l0.x)
-      taken.push_back(
-          {ImVec2(l0.x - 2.0f * s, l0.y - 2.0f * s), ImVec2(l1.x + 2.0f * s, l1.y + 2.0f * s)});
-    for (const LabelRequest& r : requests) {
-      if (r.kind == LabelRequest::kAnnotation && r.dot) {
-        const float d = 4.0f * s;
-        taken.push_back({ImVec2(r.at.x - d, r.at.y - d), ImVec2(r.at.x + d, r.at.y + d)});
-      }
-    }
-    const float gap = 2.0f * s;
-    for (std::size_t i = 0; i < requests.size(); ++i) {
-      const LabelRequest& r = requests[i];
-      placed[i] = {r.text, ImVec2(0, 0), ImVec2(0, 0), true};
-      for (const auto& [pos0, needs_leader] : candidates(r)) {
-        ImVec2 pos(std::round(pos0.x), std::round(pos0.y));
-        const ImVec2 end(pos.x + r.size.x, pos.y + r.size.y);
-        if (pos.x < a0.x + 1.0f || end.x > a1.x - 1.0f || pos.y < a0.y + 1.0f ||
-            end.y > a1.y - 1.0f)
-          continue;
-        bool clash = false;
-        for (const auto& [t0, t1] : taken) {
-          // Own dot does not count against an annotation's label.
-          if (r.kind == LabelRequest::kAnnotation && r.dot && t0.x <= r.at.x && t1.x >= r.at.x &&
-              t0.y <= r.at.y && t1.y >= r.at.y && t1.x - t0.x < 10.0f * s) {
-            continue;
-          }
-          if (overlaps(ImVec2(pos.x - gap, pos.y - gap), ImVec2(end.x + gap, end.y + gap), t0,
-                       t1)) {
-            clash = true;
-            break;
-          }
-        }
-        if (clash) continue;
-        placed[i] = {r.text, pos, end, false};
-        leader[i] = needs_leader;
-        taken.push_back({pos, end});
-        break;
-      }
-      if (placed[i].in_legend) dropped.push_back(i);
-    }
-    return dropped;
-  };
-  // Dropped labels enlarge the legend, which may push out more: a few rounds settle it.
-  std::vector<bool> in_legend(requests.size(), false);
-  std::pair<ImVec2, ImVec2> lbox;
-  for (int round = 0; round < 4; ++round) {
-    items.resize(fixed_items);
-    for (std::size_t i = 0; i < requests.size(); ++i) {
-      if (!in_legend[i]) continue;
-      const LabelRequest& r = requests[i];
-      const bool dup = std::any_of(items.begin() + static_cast<long>(fixed_items), items.end(),
-                                   [&](const LegendItem& it) { return it.text == r.text; });
-      if (dup) continue;
-      items.push_back(
-          {r.kind == LabelRequest::kAnnotation                                ? LegendItem::kDot
-           : r.kind == LabelRequest::kXBand || r.kind == LabelRequest::kYBand ? LegendItem::kFill
-                                                                              : LegendItem::kLine,
-           r.text,
-           r.kind == LabelRequest::kXBand || r.kind == LabelRequest::kYBand ? r.band_color
-                                                                            : r.color,
-           nullptr, r.dash});
-    }
-    lbox = legend_box(items.size());
-    const std::vector<std::size_t> dropped = place_all(lbox.first, lbox.second);
-    bool grew = false;
-    for (std::size_t i : dropped) {
-      if (!in_legend[i]) grew = true;
-      in_legend[i] = true;
-    }
-    if (!grew) break;
-  }
-  // A label that lost its slot only because the legend moved stays in the legend.
-  for (std::size_t i = 0; i < requests.size(); ++i) {
-    if (in_legend[i]) placed[i].in_legend = true;
-  }
-  L.legend_min = lbox.first;
-  L.legend_max = lbox.second;
-  const bool has_legend = L.legend_max.x > L.legend_min.x;
-
-  // Labels above the series, on a white backing so that they stay legible.
-  for (std::size_t i = 0; i < requests.size(); ++i) {
-    const LabelRequest& r = requests[i];
+// Labels above the series, on a white backing so that they stay legible; dots of annotations.
+void draw_labels(ImDrawList* draw, const LabelPlacement& lp, const PanelMetrics& m) {
+  const float s = m.s;
+  for (std::size_t i = 0; i < lp.requests.size(); ++i) {
+    const LabelRequest& r = lp.requests[i];
     if (r.kind == LabelRequest::kAnnotation && r.dot) {
       draw->AddCircleFilled(r.at, 3.5f * s, pack(r.color), 12);
     }
-    const PlacedLabel& p = placed[i];
+    const PlacedLabel& p = lp.placed[i];
     if (p.in_legend) continue;
-    if (leader[i]) {
+    if (lp.leader[i]) {
       const float ly = p.min.y > r.at.y ? p.min.y : p.max.y;
       const float lx = p.min.x > r.at.x ? p.min.x : p.max.x;
       draw->AddLine(r.at, ImVec2(lx, ly), pack(r.color.with_alpha(160)), 1.0f * s);
     }
     draw->AddRectFilled(ImVec2(p.min.x - 1, p.min.y), ImVec2(p.max.x + 1, p.max.y),
                         pack(kPlotBackground.with_alpha(210)));
-    pen.text(p.min, r.color, r.text);
+    m.pen.text(p.min, r.color, r.text);
   }
-  L.labels = placed;
-  draw->PopClipRect();
+}
 
-  // Frame, ticks and tick labels.
+// Frame, ticks (also under the schematic strip), tick labels and the x-axis title.
+void draw_axes(ImDrawList* draw, const PlotSpec& spec, const PlotLayout& L, const PanelMetrics& m,
+               float strip_h) {
+  const ImVec2 a0 = L.area_min;
+  const ImVec2 a1 = L.area_max;
+  const float s = m.s;
+  const float tick_len = m.tick_len;
   draw->AddRect(a0, a1, pack(kAxisColor), 0.0f, 0, 1.0f * s);
   const float label_y = a1.y + strip_h + tick_len + 2.0f * s;
   for (double v : L.x_ticks.values) {
@@ -650,70 +387,101 @@ PlotLayout draw_plot(ImDrawList* draw, ImVec2 min, ImVec2 max, const PlotSpec& s
                     pack(kAxisColor), 1.0f * s);
     }
     const std::string t = format_tick(v, L.x_ticks.step);
-    const ImVec2 ts = pen.text_size(t);
-    pen.text(ImVec2(px - 0.5f * ts.x, label_y), kTextColor, t);
+    const ImVec2 ts = m.pen.text_size(t);
+    m.pen.text(ImVec2(px - 0.5f * ts.x, label_y), kTextColor, t);
   }
   for (double v : L.y_ticks.values) {
     const float py = L.to_pixels(0, v).y;
     draw->AddLine(ImVec2(a0.x - tick_len, py), ImVec2(a0.x, py), pack(kAxisColor), 1.0f * s);
     const std::string t = format_tick(v, L.y_ticks.step);
-    const ImVec2 ts = pen.text_size(t);
-    pen.text(ImVec2(a0.x - tick_len - 2.0f * s - ts.x, py - 0.5f * ts.y), kTextColor, t);
+    const ImVec2 ts = m.pen.text_size(t);
+    m.pen.text(ImVec2(a0.x - tick_len - 2.0f * s - ts.x, py - 0.5f * ts.y), kTextColor, t);
   }
-  {
-    const std::string xt = spec.x.title();
-    const ImVec2 ts = pen.text_size(xt);
-    pen.text(ImVec2(0.5f * (a0.x + a1.x) - 0.5f * ts.x, label_y + fs + pad), kTextColor, xt);
-  }
+  const std::string xt = spec.x.title();
+  const ImVec2 ts = m.pen.text_size(xt);
+  m.pen.text(ImVec2(0.5f * (a0.x + a1.x) - 0.5f * ts.x, label_y + m.fs + m.pad), kTextColor, xt);
+}
 
+// The legend box and its entries.
+void draw_legend(ImDrawList* draw, const LabelPlacement& lp, const PanelMetrics& m) {
+  const float s = m.s;
+  const ImVec2 p0 = lp.legend_min;
+  draw->AddRectFilled(p0, lp.legend_max, pack(kPlotBackground.with_alpha(235)));
+  draw->AddRect(p0, lp.legend_max, pack(kGridColor), 0.0f, 0, 1.0f);
+  float y = p0.y + 0.5f * m.pad;
+  for (const LegendItem& it : lp.items) {
+    const float cy = y + 0.5f * m.legend_row;
+    const ImVec2 l0(p0.x + m.pad, cy);
+    const ImVec2 l1(p0.x + m.pad + m.swatch, cy);
+    switch (it.kind) {
+      case LegendItem::kSeries: {
+        const Series& ser = *it.series;
+        if (ser.style != SeriesStyle::kMarkers) {
+          stroke(draw, {l0, l1}, it.color, ser.line_width * s, ser.dash, s);
+        }
+        if (ser.style != SeriesStyle::kLine) {
+          marker(draw, ImVec2(0.5f * (l0.x + l1.x), cy), ser.marker, ser.marker_size * s, it.color);
+        }
+        break;
+      }
+      case LegendItem::kFill:
+        draw->AddRectFilled(ImVec2(l0.x, cy - 0.35f * m.fs), ImVec2(l1.x, cy + 0.35f * m.fs),
+                            pack(it.color));
+        break;
+      case LegendItem::kLine:
+        stroke(draw, {l0, l1}, it.color, 1.5f * s, it.dash, s);
+        break;
+      case LegendItem::kDot:
+        draw->AddCircleFilled(ImVec2(0.5f * (l0.x + l1.x), cy), 3.5f * s, pack(it.color), 12);
+        break;
+    }
+    m.pen.text(ImVec2(l1.x + m.pad, y + 1.5f * s), kTextColor, it.text);
+    y += m.legend_row;
+  }
+}
+
+}  // namespace
+
+void detail::Pen::text(ImVec2 pos, Rgba c, const std::string& s, float font_size) const {
+  draw->AddText(font, font_size > 0.0f ? font_size : size,
+                ImVec2(std::round(pos.x), std::round(pos.y)), pack(c), s.c_str());
+}
+
+PlotLayout draw_plot(ImDrawList* draw, ImVec2 min, ImVec2 max, const PlotSpec& spec,
+                     const PlotStyle& style) {
+  const PanelMetrics m = metrics_of(draw, style);
+  const float s = m.s;
+  draw->AddRectFilled(min, max, pack(kPlotBackground));
+  draw->PushClipRect(min, max, true);
+  Frame frame = layout_panel(spec, m, min, max);
+  PlotLayout& L = frame.L;
+  const ImVec2 a0 = L.area_min;
+  const ImVec2 a1 = L.area_max;
+  draw_titles(spec, L, m, min, max);
+
+  draw->PushClipRect(a0, a1, true);
+  draw_background(draw, spec, L, s);
+  draw_data(draw, spec, L, s);
+  const LabelPlacement labels = detail::place_labels(spec, L, m, frame.legend_outside);
+  L.legend_min = labels.legend_min;
+  L.legend_max = labels.legend_max;
+  const bool has_legend = L.legend_max.x > L.legend_min.x;
+  draw_labels(draw, labels, m);
+  L.labels = labels.placed;
+  draw->PopClipRect();
+
+  draw_axes(draw, spec, L, m, frame.strip_h);
   // The schematic strip, aligned with the x axis.
   if (spec.schematic) {
-    draw_bha_schematic(draw, ImVec2(a0.x, a1.y + 2.0f * s), ImVec2(a1.x, a1.y + strip_h - 2.0f * s),
-                       L.x_min, L.x_max, spec.schematic_x_unit, *spec.schematic);
+    draw_bha_schematic(draw, ImVec2(a0.x, a1.y + 2.0f * s),
+                       ImVec2(a1.x, a1.y + frame.strip_h - 2.0f * s), L.x_min, L.x_max,
+                       spec.schematic_x_unit, *spec.schematic);
   }
-
   if (spec.heat_map) {
-    const float x = legend_outside && has_legend ? L.legend_max.x : a1.x;
-    draw_color_bar(draw, ImVec2(x, a0.y), ImVec2(max.x, a1.y), *spec.heat_map, font, fs, s);
+    const float x = frame.legend_outside && has_legend ? L.legend_max.x : a1.x;
+    draw_color_bar(draw, ImVec2(x, a0.y), ImVec2(max.x, a1.y), *spec.heat_map, m.pen.font, m.fs, s);
   }
-
-  // Legend.
-  if (has_legend) {
-    const ImVec2 p0 = L.legend_min;
-    draw->AddRectFilled(p0, L.legend_max, pack(kPlotBackground.with_alpha(235)));
-    draw->AddRect(p0, L.legend_max, pack(kGridColor), 0.0f, 0, 1.0f);
-    float y = p0.y + 0.5f * pad;
-    for (const LegendItem& it : items) {
-      const float cy = y + 0.5f * legend_row;
-      const ImVec2 l0(p0.x + pad, cy);
-      const ImVec2 l1(p0.x + pad + swatch, cy);
-      switch (it.kind) {
-        case LegendItem::kSeries: {
-          const Series& ser = *it.series;
-          if (ser.style != SeriesStyle::kMarkers) {
-            stroke(draw, {l0, l1}, it.color, ser.line_width * s, ser.dash, s);
-          }
-          if (ser.style != SeriesStyle::kLine) {
-            marker(draw, ImVec2(0.5f * (l0.x + l1.x), cy), ser.marker, ser.marker_size * s,
-                   it.color);
-          }
-          break;
-        }
-        case LegendItem::kFill:
-          draw->AddRectFilled(ImVec2(l0.x, cy - 0.35f * fs), ImVec2(l1.x, cy + 0.35f * fs),
-                              pack(it.color));
-          break;
-        case LegendItem::kLine:
-          stroke(draw, {l0, l1}, it.color, 1.5f * s, it.dash, s);
-          break;
-        case LegendItem::kDot:
-          draw->AddCircleFilled(ImVec2(0.5f * (l0.x + l1.x), cy), 3.5f * s, pack(it.color), 12);
-          break;
-      }
-      pen.text(ImVec2(l1.x + pad, y + 1.5f * s), kTextColor, it.text);
-      y += legend_row;
-    }
-  }
+  if (has_legend) draw_legend(draw, labels, m);
   draw->PopClipRect();
   return L;
 }
