@@ -5,6 +5,9 @@
 
 #include <cstring>
 #include <stdexcept>
+#include <string>
+
+#include "bhadyn/io/atomic_file.hpp"
 
 namespace bhadyn::render {
 
@@ -32,11 +35,19 @@ void write_png(const std::filesystem::path& path, const Image& image) {
       image.rgba.size() != static_cast<std::size_t>(image.width) * image.height * 4) {
     throw std::runtime_error(path.string() + ": empty or inconsistent image");
   }
-  if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
-  if (stbi_write_png(path.string().c_str(), image.width, image.height, 4, image.rgba.data(),
-                     image.width * 4) == 0) {
-    throw std::runtime_error(path.string() + ": cannot write the PNG");
+  // Encode in memory, then write through a temporary file renamed over the target (as the case
+  // saves do): a failed write never leaves a truncated PNG where a good one was.
+  std::string png;
+  const auto append = [](void* context, void* data, int size) {
+    static_cast<std::string*>(context)->append(static_cast<const char*>(data),
+                                               static_cast<std::size_t>(size));
+  };
+  if (stbi_write_png_to_func(append, &png, image.width, image.height, 4, image.rgba.data(),
+                             image.width * 4) == 0) {
+    throw std::runtime_error(path.string() + ": cannot encode the PNG");
   }
+  if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
+  io::write_file_atomic(path, png);
 }
 
 }  // namespace bhadyn::render

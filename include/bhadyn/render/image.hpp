@@ -20,7 +20,9 @@ struct Image {
 // forces alpha to 255 (ImGui blends into a transparent clear colour otherwise).
 Image read_framebuffer(int width, int height);
 
-// Writes a PNG; throws std::runtime_error naming the path when it cannot.
+// Writes a PNG atomically (io::write_file_atomic: a temporary file renamed over the target, so an
+// existing file survives a failed write); throws std::runtime_error (InputError for the file
+// system) naming the path when it cannot.
 void write_png(const std::filesystem::path& path, const Image& image);
 
 }  // namespace bhadyn::render
