@@ -1,44 +1,30 @@
 #pragma once
-// Mode classification and critical speeds for the 3D-well modal analysis.
-//
-// TEMPORARY HOME: the straight-hole model (src/basic, branch fem) has its own classification and
-// critical-speed code with the same definitions; once it lands on this branch these functions are
-// to be replaced by it (kept together here so that the swap touches one file).
-//  - kind: the largest share of kinetic energy phi_i (M phi)_i summed over the lateral
-//    (u1 u2 theta1 theta2), axial (u3) and torsional (theta3) DOFs;
-//  - critical speeds: 60 f / k rpm; lateral modes at k = 1 (imbalance, whirl, bends), axial and
-//    torsional modes at the bit multiple (blade count for PDC bits, cone count for roller cones).
+// Critical speeds of the 3D-well modal analysis: 60 f / k rpm; lateral modes at k = 1
+// (imbalance, whirl, bends), axial and torsional modes at the bit multiple (blade count for PDC
+// bits, cone count for roller cones). The mode kind (model/mode_kind.hpp), the classifier
+// (fem/mode_classification.hpp: the largest share of kinetic energy phi_i (M phi)_i over the
+// lateral, axial and torsional DOFs) and the critical-speed type (basic/critical_speeds.hpp) are
+// the ones the straight-hole model uses.
 
-#include <Eigen/Core>
-#include <Eigen/SparseCore>
 #include <string>
 #include <vector>
 
+#include "bhadyn/basic/critical_speeds.hpp"
+#include "bhadyn/fem/mode_classification.hpp"
+#include "bhadyn/model/mode_kind.hpp"
+
 namespace bhadyn::pro {
 
-enum class ModeKind { kLateral, kAxial, kTorsional };
-const char* mode_kind_name(ModeKind k);  // "lateral", "axial", "torsional"
+using model::mode_kind_name;
+using model::ModeKind;  // model/mode_kind.hpp
 
-struct EnergyShares {
-  double lateral = 0.0;
-  double axial = 0.0;
-  double torsional = 0.0;
-  ModeKind kind = ModeKind::kLateral;
-};
+// The classifier of every modal analysis (fem/mode_classification.hpp).
+using fem::classify_mode;
+using fem::EnergyShares;
 
-// Shares of phi^T M phi by DOF kind (phi full, M full).
-EnergyShares classify_mode(const Eigen::SparseMatrix<double>& mass, const Eigen::VectorXd& phi);
-
-struct CriticalSpeed {
-  int mode = 0;  // 1-based mode index
-  ModeKind kind = ModeKind::kLateral;
-  double frequency_hz = 0.0;  // [Hz]
-  int multiple = 1;           // k
-  std::string label;          // "1x (imbalance, whirl, bend)", "3x roller-cone bit", ...
-  double rpm = 0.0;           // [rpm]
-  double band_low = 0.0;      // [rpm]
-  double band_high = 0.0;     // [rpm]
-};
+// A critical speed: the straight-hole model's type (basic/critical_speeds.hpp), with
+// excitation kStringOnce (1x, lateral) or kBitPass (the bit multiple, axial and torsional).
+using basic::CriticalSpeed;
 
 // One critical speed per mode: 1x for lateral modes, bit_multiple x for the others (skipped when
 // bit_multiple <= 0). Ascending rpm.
