@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
 
 #include "basic/basic_fixtures.hpp"
 
@@ -21,15 +22,19 @@ model::Study pipe_on_low_side() {
 
 TEST(LateralMap, PipeOnLowSideFollowsHeisigNeubertUpToPaslayBogy) {
   // reference.md 4: f(F) = (1/2pi) sqrt(q/(r mu) - F^2/(4 EI mu)) with mu = 69.12 kg/m; the
-  // automatic range runs to 0.95 x the FE buckling WOB (Paslay-Bogy 156.7 kN, 1 %). Along the
-  // range the FE first lateral frequency follows the formula to 0.5 % (the finite 600 m span
-  // resolves the critical wavelength less well as F approaches buckling).
+  // automatic range runs to 0.95 x the FE buckling WOB (Paslay-Bogy 156.7 kN, 0.1 %). Along the
+  // range the FE first lateral frequency follows the formula to 0.5 % (achieved 0.01 % up to
+  // 0.7 F_p and 0.22 % at 0.95 F_p: the finite 600 m span resolves the critical wavelength less
+  // well as F approaches buckling).
   const model::Study s = pipe_on_low_side();
   LateralMapOptions o = LateralMapOptions::from_study(s);
   o.mode_count = 2;
   const LateralMapResult r = lateral_map(s, o);
   ASSERT_TRUE(r.report.ok()) << r.report.message;
-  EXPECT_NEAR(r.buckling_wob, 156.7e3, 0.01 * 156.7e3);
+  std::cout << "lateral map: buckling WOB " << r.buckling_wob << " (error "
+            << std::abs(r.buckling_wob / 156.7e3 - 1.0) << " against 156.7 kN)\n";
+  // 0.1 %: achieved 0.007 %; the reference has 4 figures (0.03 %).
+  EXPECT_NEAR(r.buckling_wob, 156.7e3, 1e-3 * 156.7e3);
   ASSERT_EQ(r.points.size(), 21u);
   EXPECT_NEAR(r.points.back().wob, 0.95 * r.buckling_wob, 1e-6);
   const model::SectionProperties sp = model::section_properties(s.bha.components[0], 1200.0);
@@ -43,6 +48,8 @@ TEST(LateralMap, PipeOnLowSideFollowsHeisigNeubertUpToPaslayBogy) {
     ASSERT_FALSE(p.frequency_hz.empty());
     const double f = p.wob;
     const double hn = std::sqrt(q / (rc * mu) - f * f / (4 * sp.ei * mu)) / (2 * units::kPi);
+    std::cout << "WOB " << f << ": FE " << p.frequency_hz[0] << " Hz, formula " << hn << " (error "
+              << std::abs(p.frequency_hz[0] / hn - 1.0) << ")\n";
     EXPECT_NEAR(p.frequency_hz[0], hn, 5e-3 * hn) << "WOB " << f;
     EXPECT_NEAR(p.critical_rpm[0], 60.0 * p.frequency_hz[0], 1e-12);
     EXPECT_LT(p.frequency_hz[0], previous);  // compression lowers the frequency

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
 
 #include "basic/basic_fixtures.hpp"
 #include "bhadyn/basic/buckling.hpp"
@@ -89,7 +90,8 @@ TEST(StraightHole, LongPipeOnLowSideMatchesHeisigNeubert) {
   // pinned, q/r foundation. mu = 69.12 (confined added mass): 1.353 Hz at F = 0, 1.042 Hz at
   // 100 kN; mu = 37.83 (steel + internal mud): 1.829 / 1.408 Hz. The FE spectrum of a 600 m
   // span is discrete (k = n pi / L) but dense, so its lowest mode lies within 0.1 % of the
-  // continuous minimum; asserted 0.1 % against the formula and the table.
+  // continuous minimum (achieved 8e-5); asserted 0.03 % against the formula, 0.1 % against the
+  // 4-figure table.
   const struct {
     model::AddedMassModel added;
     double mu_ref, f0, f100;
@@ -104,21 +106,25 @@ TEST(StraightHole, LongPipeOnLowSideMatchesHeisigNeubert) {
       ASSERT_TRUE(r.report.ok()) << r.report.message;
       const double fe = first_lateral_hz(r);
       const double formula = heisig_neubert_hz(c, f);
-      EXPECT_NEAR(fe, formula, 1e-3 * formula) << "F " << f;
+      EXPECT_NEAR(fe, formula, 3e-4 * formula) << "F " << f;  // achieved 8e-5
       const double table = f == 0.0 ? k.f0 : k.f100;
+      std::cout << "mu " << k.mu_ref << " F " << f << ": FE " << fe << " Hz, formula " << formula
+                << " (error " << std::abs(fe / formula - 1.0) << ")\n";
       EXPECT_NEAR(fe, table, 1e-3 * table) << "F " << f;
     }
   }
 }
 
 TEST(StraightHole, LongPipeBucklingMatchesPaslayBogy) {
-  // Dawson-Paslay F = 2 sqrt(EI q / r) = 156.7 kN (reference.md 3.1 and 4); 1 %.
+  // Dawson-Paslay F = 2 sqrt(EI q / r) = 156.7 kN (reference.md 3.1 and 4); 0.1 %.
   const PipeCase c = long_pipe(model::AddedMassModel::kConfined);
   const BucklingResult b = fe_buckling(c.study, BucklingOptions::from_study(c.study));
   ASSERT_TRUE(b.report.ok()) << b.report.message;
   const double paslay = 2.0 * std::sqrt(c.ei * c.q / c.r);
   EXPECT_NEAR(paslay, 156.7e3, 0.1e3);
-  EXPECT_NEAR(b.critical_wob, paslay, 1e-2 * paslay);
+  std::cout << "FE buckling WOB " << b.critical_wob << " N, Paslay-Bogy " << paslay << " (error "
+            << std::abs(b.critical_wob / paslay - 1.0) << ")\n";
+  EXPECT_NEAR(b.critical_wob, paslay, 1e-3 * paslay);  // achieved 0.021 %
   // (The FE value may lie slightly below: shear flexibility, F / kGA ~ 1e-3, is not in the
   // Euler-Bernoulli formula.)
   EXPECT_EQ(b.neutral_point, -1.0);  // horizontal: compression everywhere
@@ -153,8 +159,8 @@ TEST(StraightHole, HeavyColumnPinnedAtBitAndNeutralPoint) {
   // reference.md 3.3 (A): vertical collar, pinned at the bit and at the top, self-weight w;
   // buckling when the top is the neutral point: q L^3 / EI = 18.57, i.e. W = 2.6481 (EI w^2)^1/3.
   // The column length is chosen so that the top force is zero at the critical WOB; the FE
-  // buckling WOB must then equal w L (0.5 %: the 4-digit constant and the linear axial force
-  // per element, which the 0.5 m mesh resolves to ~1e-4).
+  // buckling WOB must then equal w L (0.02 %: the 5-figure constant, 2e-5, and the linear axial
+  // force per element on the 0.5 m mesh; achieved 4.3e-5).
   model::Study s = testing::straight_study(0.0, 12.25 * units::kInch);
   const model::SectionProperties sp = model::section_properties(testing::collar_8in(1.0), 1200.0);
   const double w = sp.buoyed_weight;
@@ -163,7 +169,9 @@ TEST(StraightHole, HeavyColumnPinnedAtBitAndNeutralPoint) {
   s.bha.components = {testing::collar_8in(length)};
   const BucklingResult b = fe_buckling(s, BucklingOptions::from_study(s));
   ASSERT_TRUE(b.report.ok()) << b.report.message;
-  EXPECT_NEAR(b.critical_wob, w * length, 5e-3 * w * length);
+  std::cout << "heavy column: FE " << b.critical_wob << " N, w L " << w * length << " (error "
+            << std::abs(b.critical_wob / (w * length) - 1.0) << ")\n";
+  EXPECT_NEAR(b.critical_wob, w * length, 2e-4 * w * length);  // achieved 4.3e-5
   EXPECT_NEAR(w * m, 38.85e3, 0.05e3);  // reference.md 3.3 example: w m = 38.85 kN
 }
 

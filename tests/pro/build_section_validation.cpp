@@ -3,14 +3,17 @@
 // T_b = 200 kN (negative WOB), mud 1200 kg/m3, 8.5 in hole, mu = 0.25.
 //  - bending moment EI kappa mid-build within 1 % (the pipe on the inner wall has curvature
 //    1 / (R - c), 8e-5 above 1 / R);
-//  - tension and side force per length mid-build (inc = 45 deg) within 2 % of the soft-string
-//    closed form, static and hoisting with friction; rotating: the wall torque within 5 % of
-//    M_top = mu r [(T_b + R w sin th_b)(th_b - th_t) - 2 R w (cos th_t - cos th_b)].
+//  - tension and side force per length mid-build (inc = 45 deg) against the soft-string closed
+//    form, static (0.05 %) and hoisting with friction (0.5 %); rotating: the wall torque within 5 %
+//    of M_top = mu r [(T_b + R w sin th_b)(th_b - th_t) - 2 R w (cos th_t - cos th_b)].
 // Mid-build is 450 m from both ends of the build, where the end effects (kick-off, the pinned
 // bit) have decayed; the side force is averaged over 30 m (60 nodes) around 45 deg.
 
 #include <gtest/gtest.h>
 
+#include <iostream>
+
+#include "bhadyn/model/section.hpp"
 #include "bhadyn/pro/statics.hpp"
 #include "pro_fixtures.hpp"
 
@@ -21,8 +24,9 @@ using testing::kDegree;
 using testing::kInch;
 
 constexpr double kR = 30.0 / (3.0 * kDegree);  // [m] 572.96
-constexpr double kW = 222.0;                   // [N/m] reference.md 0 (5 in DP in 1200 mud)
-constexpr double kTb = 200e3;                  // [N]
+// [N/m] 5 in DP body in 1200 mud, 222.0 N/m in R0; the model's own section value (not rounded)
+const double kW = model::section_properties(testing::pipe_5in(1.0), 1200.0).buoyed_weight;
+constexpr double kTb = 200e3;  // [N]
 constexpr double kMu = 0.25;
 constexpr double kKop = 50.0;  // [m]
 
@@ -87,12 +91,17 @@ TEST(BuildSection, StaticTensionSideForceAndBendingMoment) {
   const double ei = 207e9 * 5.939e-6;
   std::cout << "static: T " << m.tension << " (ref " << t_ref << "), N " << m.side_force_per_length
             << " N/m (ref " << n_ref << "), M " << m.moment << " (EI kappa " << ei / kR << ")\n";
-  EXPECT_LT(testing::rel(m.tension, t_ref), 0.02);
-  EXPECT_LT(testing::rel(m.side_force_per_length, n_ref), 0.02);
+  // Achieved: T 0.014 %, N 0.021 %, M 0.42 % (the support moments q h^2 / 12 of the nodal
+  // contacts); tolerances 0.05 %, 0.05 % and 1 % (2.4-3.7x).
+  EXPECT_LT(testing::rel(m.tension, t_ref), 5e-4);
+  EXPECT_LT(testing::rel(m.side_force_per_length, n_ref), 5e-4);
   EXPECT_LT(testing::rel(m.moment, ei / kR), 0.01);
   EXPECT_GT(m.side_hs, 0.0);  // pulled against the inner (high) side of the build
-  // Hook load: T_b + w * TVD of the build (R), no friction.
-  EXPECT_LT(testing::rel(r.hook_load, kTb + kW * (kKop + kR)), 0.02);
+  // Hook load: T_b + w * TVD of the build (R), no friction (exact for the axial equilibrium).
+  const double hook_ref = kTb + kW * (kKop + kR);
+  std::cout << "static hook load " << r.hook_load << " (ref " << hook_ref << ", error "
+            << testing::rel(r.hook_load, hook_ref) << ")\n";
+  EXPECT_LT(testing::rel(r.hook_load, hook_ref), 1e-4);  // achieved 2.3e-5
 }
 
 TEST(BuildSection, HoistingWithFriction) {
@@ -104,11 +113,16 @@ TEST(BuildSection, HoistingWithFriction) {
   const double n_ref = t_ref / kR - kW * std::sin(theta);
   std::cout << "hoisting: T " << m.tension << " (ref " << t_ref << "), N "
             << m.side_force_per_length << " (ref " << n_ref << ")\n";
-  EXPECT_LT(testing::rel(m.tension, t_ref), 0.02);
-  EXPECT_LT(testing::rel(m.side_force_per_length, n_ref), 0.02);
+  // Achieved: T 0.18 %, N 0.23 % (the stiff string's friction acts at the contact nodes, the
+  // soft string's continuously); tolerance 0.5 % (2.2x).
+  EXPECT_LT(testing::rel(m.tension, t_ref), 5e-3);
+  EXPECT_LT(testing::rel(m.side_force_per_length, n_ref), 5e-3);
   // Top of the build (reference.md 6.2: 402.5 kN hoisting); the 50 m vertical adds w 50.
   const double top_ref = soft_string_tension(0.0, 1) + kW * kKop;
-  EXPECT_LT(testing::rel(r.hook_load, top_ref), 0.02) << r.hook_load << " vs " << top_ref;
+  std::cout << "hoisting hook load " << r.hook_load << " (ref " << top_ref << ", error "
+            << testing::rel(r.hook_load, top_ref) << ")\n";
+  EXPECT_LT(testing::rel(r.hook_load, top_ref), 5e-3)  // achieved 0.15 %
+      << r.hook_load << " vs " << top_ref;
 }
 
 TEST(BuildSection, RotatingFrictionTorqueAtTheWallAndAtTheTop) {

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <iostream>
 #include <vector>
 
 #include "bhadyn/model/section.hpp"
@@ -89,7 +90,14 @@ TEST(ForcedValidation, PinnedPinnedMidspanLoadMatchesClosedForm) {
                 : test::timoshenko_pinned_response(1000.0, el.beam.ei, el.beam.shear_stiffness,
                                                    sp.m, el.beam.rotary_inertia_per_length, kSpan,
                                                    0.5 * kSpan, 0.5 * kSpan, omega, eta, 4001);
-        EXPECT_LT(std::abs(u - w), 0.005 * std::abs(w))
+        std::cout << (shear_rigid ? "EB" : "Timoshenko") << " eta " << eta << " " << row.hz
+                  << " Hz: error " << std::abs(u - w) / std::abs(w) << " (closed form), "
+                  << std::abs(u - (eta > 0.0 ? row.ref_damped : row.ref_undamped)) /
+                         std::abs(eta > 0.0 ? row.ref_damped : row.ref_undamped)
+                  << " (table)\n";
+        // EB: 0.5 % (achieved 0.28 % at 6 Hz, rotary inertia in the FE mass); Timoshenko against
+        // its exact modal expansion: 1e-4 (achieved 2.6e-5, the 40-element discretisation).
+        EXPECT_LT(std::abs(u - w), (shear_rigid ? 0.005 : 1e-4) * std::abs(w))
             << (shear_rigid ? "EB" : "Timoshenko") << ", eta " << eta << " at " << row.hz
             << " Hz: FE " << u << " closed form " << w;
         if (shear_rigid) {
@@ -117,7 +125,8 @@ TEST(ForcedValidation, PinnedPinnedMidspanLoadMatchesClosedForm) {
 // orbit; its amplitude and lag match the exact Euler-Bernoulli modal sum at r = 0.5, 1, 1.5, 2
 // within 0.5 %, the lag at resonance is 90 deg (+-0.5 deg: the higher modes add an in-phase part
 // of ~1/800 of the resonant amplitude) and the amplitude at r = 1 is the Jeffcott value with the
-// modal mass M = m L / 2 within 0.5 % (the reference.md 2.5 formula, checked first).
+// modal mass M = m L / 2 within 0.005 % (achieved 9.5e-6; the reference.md 2.5 formula, checked
+// first). The modal-sum tolerance stays 0.5 %: achieved 0.38 % at r = 1 (0.05 % elsewhere).
 TEST(ForcedValidation, JeffcottImbalanceAmplitudeAndPhase) {
   // The formula itself against reference.md 2.5 (M = 1000 kg, zeta = 0.05, m e = 0.1 kg.m).
   EXPECT_NEAR(test::jeffcott_amplitude(0.1, 1000, 0.5, 0.05), 3.326e-5, 0.0005 * 3.326e-5);
@@ -152,6 +161,8 @@ TEST(ForcedValidation, JeffcottImbalanceAmplitudeAndPhase) {
     const C w = test::pinned_modal_response(0.1 * p.string_speed * p.string_speed, sp.ei, sp.m,
                                             o.mud_damping, kSpan, 0.5 * kSpan, 0.5 * kSpan,
                                             p.string_speed, 4001);
+    std::cout << "Jeffcott r = " << ratio << ": error " << std::abs(u - w) / std::abs(w)
+              << " (modal sum)\n";
     EXPECT_LT(std::abs(u - w), 0.005 * std::abs(w))
         << "r = " << ratio << ": FE " << u << ", modal sum " << w;
     // Forward circular whirl: backward radius ~0, right side lags the high side by 90 deg.
@@ -163,7 +174,10 @@ TEST(ForcedValidation, JeffcottImbalanceAmplitudeAndPhase) {
     if (j == 1) {  // r = 1
       EXPECT_NEAR(nd.displacement_hs_phase / units::kDegree, 90.0, 0.5);
       const double x = test::jeffcott_amplitude(0.1, 0.5 * sp.m * kSpan, 1.0, zeta);
-      EXPECT_NEAR(nd.displacement_amplitude, x, 0.005 * x);
+      std::cout << "Jeffcott at r = 1: lag " << nd.displacement_hs_phase / units::kDegree
+                << " deg, amplitude error " << std::abs(nd.displacement_amplitude / x - 1.0)
+                << "\n";
+      EXPECT_NEAR(nd.displacement_amplitude, x, 5e-5 * x);  // achieved 9.5e-6
     }
   }
 }
@@ -253,6 +267,8 @@ TEST(ForcedValidation, BitAxialPeakAtKTimesAxialCriticalSpeed) {
   const fem::Element& e = r.statics.model.mesh().elements.front();
   const double c = std::sqrt(e.beam.ea / e.beam.axial_mass());
   const double f1 = c / (4.0 * length);
+  std::cout << "axial peak " << pk[0] << " rpm, 3x c/(4L) " << 20.0 * f1 << " rpm (error "
+            << std::abs(pk[0] / (20.0 * f1) - 1.0) << ")\n";
   EXPECT_NEAR(pk[0], 60.0 * f1 / 3.0, 0.005 * 60.0 * f1 / 3.0);
 }
 

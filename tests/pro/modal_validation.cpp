@@ -1,17 +1,20 @@
 // Modal analysis about the 3D static state.
 //  - Heisig & Neubert (reference.md 4, derivation A): 5 in DP lying on the low side of a
 //    horizontal 8.5 in hole, mud 1200 kg/m3, confined added mass (mu = 69.12 kg/m): lowest
-//    lateral frequency 1.353 Hz at F = 0 and 1.042 Hz at F = 100 kN, within 2 %. The q/r
+//    lateral frequency 1.353 Hz at F = 0 and 1.042 Hz at F = 100 kN, within 0.5 %. The q/r
 //    stiffness comes only from the contact term F_n / rho: without it (contact tangent off) the
 //    rocking mode drops to (near) zero frequency.
 //  - Paslay-Bogy / Dawson-Paslay (reference.md 3.1): linearised buckling WOB about the static
-//    state 2 sqrt(EI w / r) = 156.7 kN within 2 %.
+//    state 2 sqrt(EI w / r) = 156.7 kN within 1 %; with free ends F_p / 2 (Hetenyi, derived).
 //  - Consistency: no wall contact, straight vertical hole: the 3D model reproduces the FE core's
 //    straight-hole assembly (K_e + K_g(N), consistent M, same supports) within 0.1 %.
 // 300 m of pipe on 1 m elements: the critical wavelength at 100 kN is 31 m (31 elements), and the
 // wavenumber spacing pi / 300 m moves the discrete minimum by < 0.3 %.
 
 #include <gtest/gtest.h>
+
+#include <complex>
+#include <iostream>
 
 #include "bhadyn/fem/assembly.hpp"
 #include "bhadyn/fem/eigen_solver.hpp"
@@ -55,8 +58,11 @@ TEST_P(HeisigNeubert, LowestLateralFrequencyOnTheLowSide) {
   const ModalResult r = analyse_modal(horizontal_pipe(), horizontal_options(c.wob));
   ASSERT_TRUE(r.report.ok()) << r.report.message;
   const double f = lowest_lateral(r);
-  std::cout << "F " << c.wob << ": f " << f << " Hz (Heisig-Neubert " << c.f_ref << ")\n";
-  EXPECT_LT(testing::rel(f, c.f_ref), 0.02);
+  std::cout << "F " << c.wob << ": f " << f << " Hz (Heisig-Neubert " << c.f_ref << "), error "
+            << testing::rel(f, c.f_ref) << "\n";
+  // 0.5 %: achieved 0.07 % (F = 0) and 0.19 % (100 kN: the 300 m span's discrete wavenumbers),
+  // the reference has 4 figures (0.05 %).
+  EXPECT_LT(testing::rel(f, c.f_ref), 0.005);
   // The pipe lies on the low side (high-side deflection = -clearance).
   EXPECT_NEAR(r.statics.nodes[150].deflection_hs, -0.04445, 1e-4);
 }
@@ -83,16 +89,41 @@ TEST(PaslayBogy, BucklingWobFromTheLinearisedInteriorMode) {
   const double w0 = std::pow(lowest_lateral(r0), 2), w1 = std::pow(lowest_lateral(r1), 2);
   const double f_p = 100e3 * std::sqrt(w0 / (w0 - w1));
   const double ref = 2.0 * std::sqrt(207e9 * 5.939e-6 * 222.0 / 0.04445);  // 156.7 kN
-  std::cout << "buckling WOB from the modes " << f_p << " (Paslay-Bogy " << ref << ")\n";
-  EXPECT_LT(testing::rel(f_p, ref), 0.02);
+  std::cout << "buckling WOB from the modes " << f_p << " (Paslay-Bogy " << ref << "), error "
+            << testing::rel(f_p, ref) << "\n";
+  // 1 %: achieved 0.38 % (the two frequencies' discretisation errors enter squared).
+  EXPECT_LT(testing::rel(f_p, ref), 0.01);
+}
+
+// Buckling load of a semi-infinite beam-column on a Winkler foundation k with a free end
+// (Hetenyi, Beams on Elastic Foundation, 1946, beams on elastic foundation under axial force),
+// computed here from the differential equation, not quoted: EI y'''' + P y'' + k y = 0 has, for
+// P < 2 sqrt(k EI), the decaying solutions y = Re(C e^{s x}) with s^2 = -p/2 + i sqrt(k/EI -
+// p^2/4), p = P / EI, Re s < 0. The free end has no moment and no transverse force: y'' = 0 and EI
+// y''' + P y' = 0 at x = 0, i.e. Re(C s^2) = 0 and Re(C s (s^2 + p)) = 0. A non-zero C exists when
+// Im(s^2 conj(s (s^2 + p))) = 0; bisection on that determinant over (0, 2 sqrt(k EI)). Its root is
+// sqrt(k EI) = F_p / 2 (checked below to 1e-9).
+double free_end_foundation_buckling_load(double ei, double k) {
+  auto det = [&](double load) {
+    const double p = load / ei;
+    const std::complex<double> s2(-0.5 * p, std::sqrt(k / ei - 0.25 * p * p));
+    std::complex<double> s = std::sqrt(s2);
+    if (s.real() > 0.0) s = -s;
+    return (s2 * std::conj(s * (s2 + p))).imag();
+  };
+  double lo = 1e-6 * std::sqrt(k * ei), hi = (2.0 - 1e-9) * std::sqrt(k * ei);
+  for (int i = 0; i < 200; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (det(lo) * det(mid) <= 0.0 ? hi : lo) = mid;
+  }
+  return 0.5 * (lo + hi);
 }
 
 TEST(PaslayBogy, LinearisedBucklingOfAPipeWithFreeEndsOnTheWall) {
   // Linearised buckling about the static state (K_t + W G_wob) phi = 0 with both ends resting on
-  // the wall (bit contact, free top). A free end on the q/r foundation buckles first, at
-  // sqrt(EI q / r) = F_p / 2 (semi-infinite beam on an elastic foundation with a free end;
-  // Hetenyi, Beams on Elastic Foundation, 1946 -- quoted from memory, not in reference.md): the
-  // factor 2 against F_p is the check. Tolerance 2 %.
+  // the wall (bit contact, free top). A free end on the q/r foundation buckles first: the
+  // reference is the free-end beam-column on a Winkler foundation k = q / r above; the factor 2
+  // against F_p is the check. Tolerance: docs/validation.md, "3D-well modal".
   model::Study study = horizontal_pipe();
   study.bha.components = {testing::pipe_5in(1.0)};  // string nodes start on the wall
   study.drill_string.sections = {testing::pipe_5in(299.0)};
@@ -103,9 +134,13 @@ TEST(PaslayBogy, LinearisedBucklingOfAPipeWithFreeEndsOnTheWall) {
   ASSERT_TRUE(s.report.ok()) << s.report.message;
   const WobBuckling b = static_buckling_wob(s);
   ASSERT_TRUE(b.report.ok()) << b.report.message;
-  const double f_p = 2.0 * std::sqrt(207e9 * 5.939e-6 * 222.0 / 0.04445);
-  std::cout << "buckling WOB, free ends " << b.critical_wob << " (F_p / 2 = " << 0.5 * f_p << ")\n";
-  EXPECT_LT(testing::rel(b.critical_wob, 0.5 * f_p), 0.02);
+  const double ei = 207e9 * 5.939e-6, k = 222.0 / 0.04445;  // 5 in DP, docs/validation.md
+  const double ref = free_end_foundation_buckling_load(ei, k);
+  EXPECT_NEAR(ref, std::sqrt(k * ei), 1e-9 * ref);  // the closed form of the root
+  const double error = testing::rel(b.critical_wob, ref);
+  std::cout << "buckling WOB, free ends " << b.critical_wob << " (Hetenyi free end " << ref
+            << "), error " << error << "\n";
+  EXPECT_LT(error, 0.02);
   // Statics above that load: the straight state is reported unstable, never as a result.
   o.wob = 1.1 * b.critical_wob;
   const StaticsResult above = analyse_statics(study, o);

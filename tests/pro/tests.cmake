@@ -1,8 +1,10 @@
-# 3D-well (pro) extras: the validation tests read the shipped examples (io), CLI tests of
+# 3D-well (pro) extras: the validation and robustness tests read the shipped examples (io), CLI tests of
 # `bhadyn statics` / `bhadyn modal` (label cli), and the statics benchmark (tools/bench).
-if(TARGET test_pro_validation)
-  target_link_libraries(test_pro_validation PRIVATE bhadyn::io)
-endif()
+foreach(target test_pro_validation test_pro_test)  # robustness_test.cpp reads the examples
+  if(TARGET ${target})
+    target_link_libraries(${target} PRIVATE bhadyn::io)
+  endif()
+endforeach()
 
 # CLI tests (bhadyn_cli_test, tests/cli/cli_test.cmake: exit code and output together) on the
 # shipped rotary pendulum example. The numbers are regression pins of the statics and modal

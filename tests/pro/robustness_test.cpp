@@ -1,3 +1,4 @@
+// Label unit (not validation: no independent reference; it checks convergence or a clean failure).
 // Robustness: every shipped example, a 3D S-shaped well and a build-and-turn well with doglegs up
 // to 10 deg/100 ft, WOB from 0 to the buckling load. Each case must converge, or report the
 // failure as a status with a message and no outputs (never numbers that look valid).

@@ -1,3 +1,5 @@
+// Label unit: the coverage logic and the automatic top (tangency length against its closed form,
+// R3.4 in docs/validation.md); the physics references are in straight_hole_validation.cpp.
 // Critical-speed coverage on the FE model: the mode count grows until the speeds that matter are
 // covered (the lead's defect: 20 modes of a long collar span reached 54 rpm and 80 rpm was
 // declared safe), the cap says NOT CHECKED, degenerate lateral pairs are counted once, and the
@@ -140,8 +142,7 @@ TEST(AutomaticTop, TangencyPointInANearVerticalHole) {
   const double r = 0.5 * (12.25 * units::kInch - sp.outer_diameter);
   const double lt = std::pow(24.0 * sp.ei * r / q, 0.25);
   EXPECT_NEAR(tangency_length(sp.ei, r, q), lt, 1e-12 * lt);
-  EXPECT_GT(lt, 15.0);  // about 21 m for the 8 in collar
-  EXPECT_LT(lt, 30.0);
+  EXPECT_NEAR(lt, 21.85, 0.005);  // R3.4 table, 3 deg, P = 0 (4 printed figures)
   EXPECT_NEAR(m.tangency_point, kStab2 + lt, 1e-6);
   EXPECT_NEAR(m.mesh.length(), kStab2 + lt, 1e-6);
   EXPECT_EQ(m.lateral_supports.back(), m.mesh.node_count() - 1);  // pinned at the contact

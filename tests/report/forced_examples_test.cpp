@@ -1,5 +1,7 @@
-// Forced response on the shipped motor example (examples/motor-6.75in-near-vertical.json) and the
-// `bhadyn forced` / `bhadyn forced-map` commands.
+// Regression (golden values, label unit): forced response on the shipped motor example
+// (examples/motor-6.75in-near-vertical.json) and the `bhadyn forced` / `bhadyn forced-map`
+// commands. These pin the code's own earlier output; the independent forced-response references are
+// in tests/pro/forced_validation.cpp (docs/validation.md, "Forced response").
 
 #include <gtest/gtest.h>
 
