@@ -33,8 +33,8 @@ bhadyn_cli_test(cli_analytic_snaking_mass_option 0
   ARGS snaking ${analytic_data}/horizontal_dp_mud.json --mass pipe_and_internal_mud --json -
   JSON mass_model = pipe_and_internal_mud sections.0.points.0.threshold_rpm 109.65 109.75)
 # buckling --fe: the FE linearised buckling of the straight-hole model with the q/r foundation
-# against Dawson-Paslay F_p = 156.7 kN (R3.1); tolerance as StraightHole.LongPipeBucklingMatches-
-# PaslayBogy (docs/validation.md, "Straight-hole model").
+# against Dawson-Paslay 2 sqrt(EI q / r) = 156.72 kN with the case's section (R3.1), 0.1 % as
+# StraightHole.LongPipeBucklingMatchesPaslayBogy (achieved 0.02 %; docs/validation.md).
 bhadyn_cli_test(cli_analytic_buckling_fe_dawson_paslay 0
   ARGS buckling ${CMAKE_SOURCE_DIR}/tests/data/basic/horizontal_dp_foundation.json --fe --json -
-  JSON fe.status = ok fe.critical_wob_n 155100 158300)
+  JSON fe.status = ok fe.critical_wob_n 156565 156877)

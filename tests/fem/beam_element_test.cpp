@@ -101,6 +101,20 @@ TEST(BeamElement, FreeElementHasSixRigidBodyModesInNullSpace) {
   }
 }
 
+// The beam's mass per length against R0 worked by hand for the 8 in x 2 13/16 in collar in
+// 1200 kg/m3 mud with C_m = 2.4873: steel rho A = 223.1 kg/m, internal mud 4.810, added
+// mass C_m x 38.92 = 96.79 (total 324.7 kg/m), rotary inertia rho I = 7850 x 8.241e-5 =
+// 0.6469 kg.m and polar rho J = 1.2938 kg.m. Tolerance: half a unit of R0's 4 figures.
+TEST(BeamProperties, MassesMatchTheHandValuesOfReferenceSection0) {
+  const BeamProperties p = collar_beam();
+  EXPECT_NEAR(p.mass_per_length, 223.1, 0.05);
+  EXPECT_NEAR(p.internal_fluid_mass, 4.810, 0.0005);
+  EXPECT_NEAR(p.lateral_added_mass, 96.79, 0.005);
+  EXPECT_NEAR(p.lateral_mass(), 324.7, 0.05);
+  EXPECT_NEAR(p.rotary_inertia_per_length, 0.6469, 0.00005);
+  EXPECT_NEAR(p.polar_inertia_per_length, 1.2938, 0.00005);
+}
+
 TEST(BeamElement, MassMatrixCarriesTheTotalMassAndInertia) {
   const BeamProperties p = collar_beam();
   const double h = 0.5;
