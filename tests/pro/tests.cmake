@@ -25,9 +25,12 @@ bhadyn_cli_test(cli.statics.csv 0 ARGS statics ${_pro_example} --csv ${CMAKE_CUR
                       ${CMAKE_CURRENT_BINARY_DIR}/pro_csv/statics_nodes.csv
                       "Distance from bit \\[ft\\],MD \\[ft\\].*0,8500\\.0000,")
 bhadyn_cli_test(cli.modal.json 0 ARGS modal ${_pro_example} --json - ENV ${_pro_env}
+                # Regression pin (not validation; the 3D modal is validated against CalculiX in
+                # tools/ccx): 0.17477 Hz since the contacts are held by their k -> inf limit
+                # (issue 13 item 4; the penalty springs gave 0.16284 Hz), +-0.1 %.
                 JSON status = ok statics.status = ok modes.0.kind = lateral
-                     modes.0.frequency_hz 0.16268 0.16300 critical_speeds.0.multiple 1 1
-                     critical_speeds.0.rpm 9.760 9.780)
+                     modes.0.frequency_hz 0.17460 0.17494 critical_speeds.0.multiple 1 1
+                     critical_speeds.0.rpm 10.476 10.497)
 bhadyn_cli_test(cli.statics.missing_case 2 ARGS statics ${PROJECT_SOURCE_DIR}/no-such-case.json
                 STDERR "no-such-case.json: cannot open")
 
