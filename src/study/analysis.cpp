@@ -1,10 +1,24 @@
 #include "bhadyn/study/analysis.hpp"
 
 #include <chrono>
+#include <type_traits>
+#include <variant>
 
 namespace bhadyn::study {
 
 namespace {
+
+// Position of the alternative T in the variant V, at compile time (no variant is built: gcc 12
+// under the sanitizers warned "may be used uninitialized" on destroying a temporary one).
+template <typename T, typename V, std::size_t I = 0>
+constexpr std::size_t alternative_index() {
+  static_assert(I < std::variant_size_v<V>, "not an alternative of the variant");
+  if constexpr (std::is_same_v<std::variant_alternative_t<I, V>, T>) {
+    return I;
+  } else {
+    return alternative_index<T, V, I + 1>();
+  }
+}
 
 // An entry for an analysis `fn(study, options) -> R` with options `O` and defaults `make`.
 template <typename O, typename R>
@@ -14,7 +28,7 @@ Analysis entry(std::string name, std::string title, std::string description,
   a.name = std::move(name);
   a.title = std::move(title);
   a.description = std::move(description);
-  a.options_type = Options(std::in_place_type<O>).index();
+  a.options_type = alternative_index<O, Options>();
   a.defaults = [make](const model::Study& s) -> Options { return make(s); };
   a.run = [fn](const model::Study& s, const Options& o, Progress&) {
     Result r;
