@@ -20,7 +20,9 @@ int run_modal(const CommonOptions& opts) {
   const units::UnitSystem system = display_units(opts, study);
   const bool quiet = opts.json_path == "-";
   // A failure is printed once, on stderr, below.
-  if (!quiet && r.report.ok()) std::cout << r.statics.summary() << "\n" << r.summary() << "\n";
+  if (!quiet && r.report.ok())
+    std::cout << report::statics_summary(r.statics, system) << "\n"
+              << report::modal_summary(r) << "\n";
   if (r.report.ok() && !quiet) {
     std::cout << "\n"
               << report::modal_mode_table(r).to_text(system) << "\n"

@@ -23,7 +23,7 @@ int run_statics(const CommonOptions& opts, bool to_surface) {
   const bool quiet = opts.json_path == "-";
   // A failure is printed once, on stderr, below.
   if (r.report.ok() && !quiet) {
-    std::cout << r.summary() << "\n\n"
+    std::cout << report::statics_summary(r, system) << "\n\n"
               << report::statics_bit_table(r).to_text(system) << "\n"
               << report::statics_contact_table(r).to_text(system) << "\n"
               << report::statics_node_table(r).to_text(system);

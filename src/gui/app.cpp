@@ -89,7 +89,7 @@ void App::end_frame(bool editing) {
       return;
     }
     set_status(out->report.message.empty() ? out->title + ": done" : out->report.message,
-               !out->report.ok());
+               !out->report.ok() || out->verdict.level == Validity::kOutsideModel);
     if (out->id == "gallery") {
       gallery = std::move(out);
     } else {

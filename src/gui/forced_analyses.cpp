@@ -25,7 +25,8 @@ AnalysisOutput run_forced(const model::Study& study, UnitSystem u, Progress& p) 
   auto r = std::make_shared<const pro::ForcedResult>(std::move(result.get<pro::ForcedResult>()));
   p.set(1.0, "tables and plots");
   out.full_report = report::forced_text(*r, u);
-  one_line(out, r->report, r->summary());
+  one_line(out, r->report, report::forced_summary(*r, u));
+  out.verdict = r->verdict();
   for (const std::string& e : r->excitations)
     out.details.push_back("Excitation: " + e);
   if (r->excitations.empty()) out.details.push_back("Excitation: none");
@@ -59,7 +60,8 @@ AnalysisOutput run_forced_map(const model::Study& study, UnitSystem u, Progress&
   const auto& m = result.get<pro::ForcedMap>();
   p.set(1.0, "tables and plots");
   out.full_report = report::forced_map_text(m, u);
-  one_line(out, m.report, m.summary());
+  one_line(out, m.report, report::forced_map_summary(m, u));
+  out.verdict = m.verdict();
   for (const pro::ForcedMapRow& row : m.rows) {
     if (row.status != SolveStatus::kOk) out.details.push_back("Row failed: " + row.message);
   }

@@ -90,9 +90,13 @@ void draw_analysis_panel(App& app) {
     return;
   }
   AnalysisOutput& r = *app.result;
-  const ImVec4 color =
-      r.report.ok() ? ImVec4(0.0f, 0.45f, 0.25f, 1.0f) : ImVec4(0.75f, 0.1f, 0.05f, 1.0f);
-  text_colored(color, "%s: %s", r.title.c_str(), status_name(r.report.status));
+  // Green: ok; amber: ok with warnings; red: failed or outside the model's validity.
+  const bool failed = !r.report.ok() || r.verdict.level == Validity::kOutsideModel;
+  const ImVec4 color = failed                                   ? ImVec4(0.75f, 0.1f, 0.05f, 1.0f)
+                       : r.verdict.level == Validity::kWarnings ? ImVec4(0.70f, 0.45f, 0.0f, 1.0f)
+                                                                : ImVec4(0.0f, 0.45f, 0.25f, 1.0f);
+  text_colored(color, "%s: %s", r.title.c_str(),
+               r.report.ok() ? validity_name(r.verdict.level) : status_name(r.report.status));
   ImGui::SameLine();
   text_wrapped(r.report.message);
   for (const std::string& d : r.details)

@@ -8,19 +8,6 @@
 
 namespace bhadyn::gui {
 
-namespace {
-
-double display_value(const report::Column& c, double si, units::UnitSystem system) {
-  if (!c.unit_override.empty()) {
-    if (const auto u = units::find_unit(c.unit_override)) return si / u->factor;
-    return si;
-  }
-  if (c.dimension == units::Dimension::kDimensionless) return si;
-  return units::to_unit(si, units::default_unit(c.dimension, system, c.flavour));
-}
-
-}  // namespace
-
 std::vector<std::vector<std::string>> table_cells(const report::Table& table,
                                                   units::UnitSystem system) {
   std::vector<std::vector<std::string>> rows(1);
@@ -28,16 +15,13 @@ std::vector<std::vector<std::string>> table_cells(const report::Table& table,
     const std::string unit = table.unit_label(c, system);
     rows[0].push_back(unit.empty() ? c.title : c.title + " [" + unit + "]");
   }
-  for (const auto& row : table.rows()) {
+  std::vector<std::vector<std::string>> columns;
+  for (std::size_t i = 0; i < table.columns().size(); ++i)
+    columns.push_back(table.column_text(i, system));
+  for (std::size_t r = 0; r < table.rows().size(); ++r) {
     std::vector<std::string> line;
-    for (std::size_t i = 0; i < row.size(); ++i) {
-      if (const double* v = std::get_if<double>(&row[i])) {
-        const report::Column& c = table.columns()[i];
-        line.push_back(report::format_number(display_value(c, *v, system), c.precision));
-      } else {
-        line.push_back(std::get<std::string>(row[i]));
-      }
-    }
+    for (const std::vector<std::string>& column : columns)
+      line.push_back(column[r]);
     rows.push_back(std::move(line));
   }
   return rows;

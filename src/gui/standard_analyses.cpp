@@ -170,7 +170,7 @@ AnalysisOutput run_statics(const model::Study& study, UnitSystem u, Progress& p)
   const auto& m = result.get<pro::ModalResult>();
   const pro::StaticsResult& st = m.statics;
   p.set(1.0, "tables and plots");
-  out.details.push_back(st.summary());
+  out.details.push_back(report::statics_summary(st, u));
   if (!st.report.ok()) {
     one_line(out, st.report, "");
     return out;
@@ -184,7 +184,7 @@ AnalysisOutput run_statics(const model::Study& study, UnitSystem u, Progress& p)
                               " " + std::string(fu.name) + ", " +
                               std::to_string(st.contacts.size()) + " contacts";
   const SolveReport statics_report = st.report;
-  out.details.push_back(m.summary());
+  out.details.push_back(report::modal_summary(m));
   if (m.report.ok()) {
     out.tables.push_back(report::modal_critical_speed_table(m));
     out.tables.push_back(report::modal_mode_table(m));

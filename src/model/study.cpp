@@ -6,6 +6,7 @@
 #include <string>
 
 #include "bhadyn/model/error.hpp"
+#include "bhadyn/model/format.hpp"
 #include "bhadyn/model/trajectory.hpp"
 #include "bhadyn/model/units.hpp"
 
@@ -14,10 +15,7 @@ namespace bhadyn::model {
 namespace {
 
 std::string inches(double m) {
-  std::ostringstream os;
-  os.precision(4);
-  os << m / units::kInch << " in";
-  return os.str();
+  return units::format_number(m / units::kInch, 4) + " in";
 }
 
 void require(bool ok, const std::string& field, const std::string& message) {
@@ -72,8 +70,8 @@ void validate_component(const Component& c, const std::string& path) {
   if (c.tool_joint) {
     require(c.tool_joint->od >= c.od, path + ".tool_joint.od",
             "tool-joint OD " + inches(c.tool_joint->od) + " is smaller than the body OD");
-    require(c.tool_joint->id >= 0.0 && c.tool_joint->id < c.tool_joint->od,
-            path + ".tool_joint.id", "tool-joint bore must be smaller than its OD");
+    require(c.tool_joint->id >= 0.0 && c.tool_joint->id < c.tool_joint->od, path + ".tool_joint.id",
+            "tool-joint bore must be smaller than its OD");
     require(c.tool_joint->length >= 0.0 && c.tool_joint->length < c.tool_joint->joint_length,
             path + ".tool_joint.length", "tool-joint length must be shorter than a joint of pipe");
   }
@@ -151,8 +149,10 @@ void validate(const Study& study) {
           "mud density must be between 0 and the density of steel");
   require(std::isfinite(study.operating.wob) && study.operating.wob >= 0.0, "operating.wob",
           "weight on bit must not be negative");
-  require(study.operating.rotary_speed >= 0.0, "operating.rpm", "rotary speed must not be negative");
-  require(study.operating.bit_depth >= 0.0, "operating.bit_depth", "bit depth must not be negative");
+  require(study.operating.rotary_speed >= 0.0, "operating.rpm",
+          "rotary speed must not be negative");
+  require(study.operating.bit_depth >= 0.0, "operating.bit_depth",
+          "bit depth must not be negative");
 
   const double depth = bit_depth(study);
   double distance = 0.0;
@@ -205,8 +205,12 @@ std::vector<std::string> warnings(const Study& study) {
   const double depth = bit_depth(study);
   const double bha = bha_length(study.bha);
   if (!study.wellbore.survey.empty() && depth - bha < study.wellbore.survey.front().md) {
-    out.push_back("the BHA (" + std::to_string(bha) + " m) is longer than the well above the bit (" +
-                  std::to_string(depth - study.wellbore.survey.front().md) + " m)");
+    const auto depth_text = [&](double m) {
+      return units::format_quantity(m, units::Dimension::kLength, study.units,
+                                    units::Flavour::kDepth);
+    };
+    out.push_back("the BHA (" + depth_text(bha) + ") is longer than the well above the bit (" +
+                  depth_text(depth - study.wellbore.survey.front().md) + ")");
   }
   if (!study.wellbore.survey.empty() && depth > study.wellbore.survey.back().md + 1e-6) {
     out.push_back("the bit depth is below the last survey station; the well is continued straight");

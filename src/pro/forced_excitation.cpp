@@ -5,6 +5,7 @@
 
 #include "bhadyn/model/bit_excitation.hpp"
 #include "bhadyn/model/error.hpp"
+#include "bhadyn/model/format.hpp"
 #include "bhadyn/model/units.hpp"
 #include "bhadyn/pro/corotated_beam.hpp"
 
@@ -14,10 +15,11 @@ namespace {
 
 constexpr Complex kI(0.0, 1.0);
 
-std::string at_text(const std::string& what, const std::string& component, double s) {
-  std::ostringstream os;
-  os << what << " '" << component << "' at " << s << " m";
-  return os.str();
+std::string at_text(const std::string& what, const std::string& component, double s,
+                    units::UnitSystem u) {
+  return what + " '" + component + "' at " +
+         units::format_quantity(s, units::Dimension::kLength, u, units::Flavour::kDepth, 4) +
+         " from bit";
 }
 
 // Forward (+1) or backward (-1) whirl load of amplitude a at angle phi on a node.
@@ -104,22 +106,24 @@ ExcitationSources find_excitation_sources(const StaticModel& model, const model:
         const double s = mc.bottom + im.position;
         const int node = mesh.find_node(s, 1e-6);
         if (s > top + 1e-9 || node < 0) {
-          src.skipped.push_back(at_text("imbalance of", mc.name, s) + " is outside the model");
+          src.skipped.push_back(at_text("imbalance of", mc.name, s, study.units) +
+                                " is outside the model");
           continue;
         }
         src.imbalances.push_back({node, im.mass_eccentricity, im.angle, below_motor,
-                                  at_text("imbalance of", mc.name, s)});
+                                  at_text("imbalance of", mc.name, s, study.units)});
       }
     }
     if (options.motor && c.motor) {
       const double s = mc.bottom + c.motor->rotor_position;
       const int node = mesh.find_node(s, 1e-6);
       if (s > top + 1e-9 || node < 0) {
-        src.skipped.push_back(at_text("rotor of", mc.name, s) + " is outside the model");
+        src.skipped.push_back(at_text("rotor of", mc.name, s, study.units) +
+                              " is outside the model");
       } else if (c.motor->rotor_mass * c.motor->rotor_eccentricity > 0.0) {
         src.motors.push_back({node, c.motor->rotor_lobes, c.motor->rev_per_volume,
                               c.motor->rotor_mass, c.motor->rotor_eccentricity,
-                              at_text("rotor of", mc.name, s)});
+                              at_text("rotor of", mc.name, s, study.units)});
       }
     }
   }
@@ -134,7 +138,7 @@ ExcitationSources find_excitation_sources(const StaticModel& model, const model:
       if (!c.bend || !(c.bend->angle > 0.0)) continue;
       const fem::MeshComponent* mc = &mesh.components[n.bend_component];
       src.bends.push_back({i, i, c.bend->angle, c.bend->toolface,
-                           at_text("bend of", mc->name, n.distance_from_bit)});
+                           at_text("bend of", mc->name, n.distance_from_bit, study.units)});
     }
   }
   for (std::size_t k = 0; k < options.point_loads.size(); ++k) {

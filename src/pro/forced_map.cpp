@@ -75,20 +75,32 @@ bool ForcedMap::safe(int r, int c) const {
   return moment_threshold <= 0.0 || row.max_bending_moment[c] <= moment_threshold;
 }
 
-std::string ForcedMap::summary() const {
-  std::ostringstream os;
-  os << "forced map (string rpm x " << forced_map_axis_name(axis)
-     << "): " << status_name(report.status) << ", " << rows.size() << " x " << string_speed.size()
-     << " cells";
-  if (moment_threshold > 0.0) {
-    int safe_cells = 0;
-    for (int r = 0; r < static_cast<int>(rows.size()); ++r)
-      for (int c = 0; c < static_cast<int>(string_speed.size()); ++c)
-        safe_cells += safe(r, c) ? 1 : 0;
-    os << ", " << safe_cells << " safe at " << moment_threshold << " N.m";
+Verdict ForcedMap::verdict() const {
+  if (excitations.empty()) return {Validity::kOutsideModel, kNothingExcites};
+  int cells = 0, upper = 0, failed_rows = 0;
+  for (const ForcedMapRow& row : rows) {
+    if (row.status != SolveStatus::kOk) {
+      ++failed_rows;
+      continue;
+    }
+    cells += static_cast<int>(string_speed.size());
+    upper += row.upper_bound_cells;
   }
-  if (!report.ok()) os << ": " << report.message;
-  return os.str();
+  std::ostringstream os;
+  if (cells > 0 && upper >= cells) {
+    os << "the linear response is an upper bound in every cell: the string would hit or lift off "
+          "the wall, which only a time-domain simulation follows";
+    return {Validity::kOutsideModel, os.str()};
+  }
+  if (upper > 0 || failed_rows > 0) {
+    if (upper > 0)
+      os << "the linear response is an upper bound in " << upper << " of " << cells << " cells";
+    if (failed_rows > 0) {
+      os << (upper > 0 ? "; " : "") << failed_rows << " of " << rows.size() << " rows failed";
+    }
+    return {Validity::kWarnings, os.str()};
+  }
+  return {};
 }
 
 ForcedMap analyse_forced_map(const model::Study& study, const ForcedMapOptions& options,
@@ -98,6 +110,8 @@ ForcedMap analyse_forced_map(const model::Study& study, const ForcedMapOptions& 
   ForcedMap map;
   map.axis = options.axis;
   map.moment_threshold = options.moment_threshold;
+  map.units = study.units;
+  map.excitations = forced_excitations(study, options.forced);
   const model::Range& sweep = options.forced.rpm;
   for (int j = 0; j < sweep.points(); ++j)
     map.string_speed.push_back(sweep.at(j));
@@ -105,7 +119,7 @@ ForcedMap analyse_forced_map(const model::Study& study, const ForcedMapOptions& 
       options.axis == ForcedMapAxis::kWob ? options.wob : options.motor_speed;
   std::optional<StaticsResult> shared_statics;
   int failed = 0;
-  for (int r = 0; r < rows.points(); ++r) {
+  for (int r = 0; r < rows.points() && !map.excitations.empty(); ++r) {
     if (progress) progress(r, rows.points());
     ForcedMapRow row;
     row.value = rows.at(r);
@@ -125,6 +139,7 @@ ForcedMap analyse_forced_map(const model::Study& study, const ForcedMapOptions& 
     }
     row.status = res.report.status;
     row.message = res.report.message;
+    row.upper_bound_cells = res.upper_bound_points;
     for (const CriticalSpeed& c : res.critical_speeds) {
       if (c.kind == ModeKind::kLateral) row.lateral_critical_rpm.push_back(c.rpm);
     }

@@ -7,6 +7,7 @@
 
 #include "bhadyn/model/bit_excitation.hpp"
 #include "bhadyn/model/error.hpp"
+#include "bhadyn/model/format.hpp"
 #include "bhadyn/model/units.hpp"
 #include "bhadyn/pro/forced_damping.hpp"
 #include "bhadyn/pro/forced_excitation.hpp"
@@ -39,27 +40,38 @@ int bit_multiple_from_study(const model::Study& study, const ForcedOptions& o, s
   return bit.multiple;
 }
 
-void describe_sources(const ExcitationSources& s, const ForcedOptions& o,
+// Plain-words quantities in the case's unit system (model/format.hpp).
+std::string quantity(double si, units::Dimension d, units::UnitSystem u,
+                     units::Flavour f = units::Flavour::kDefault) {
+  return units::format_quantity(si, d, u, f, 4);
+}
+std::string rpm_text(double rad_s) {
+  return units::format_number(rad_s / units::kRpm, 4) + " rpm";
+}
+
+void describe_sources(const ExcitationSources& s, const ForcedOptions& o, units::UnitSystem u,
                       std::vector<std::string>& out) {
+  using D = units::Dimension;
   for (const auto& im : s.imbalances) {
     std::ostringstream os;
-    os << im.label << ": m e = " << im.mass_eccentricity << " kg.m at " << im.angle / units::kDegree
-       << " deg, forward at "
+    os << im.label << ": m e = " << quantity(im.mass_eccentricity, D::kMassMoment, u) << " at "
+       << quantity(im.angle, D::kAngle, u) << ", forward at "
        << (im.below_motor ? "1x bit speed (string + motor: it turns below " + s.drive_label + ")"
                           : std::string("1x string speed"));
     out.push_back(os.str());
   }
   for (const auto& b : s.bends) {
     std::ostringstream os;
-    os << b.label << ": " << b.angle / units::kDegree
-       << " deg kink turning with the string (1x string speed)";
+    os << b.label << ": " << quantity(b.angle, D::kAngle, u)
+       << " kink turning with the string (1x string speed)";
     out.push_back(os.str());
   }
   for (const auto& m : s.motors) {
     std::ostringstream os;
-    os << m.label << ": rotor " << m.rotor_mass << " kg, eccentricity " << m.rotor_eccentricity
-       << " m, " << m.rotor_lobes << ":" << m.rotor_lobes + 1 << " lobes, motor speed "
-       << motor_speed(m, o) / units::kRpm << " rpm; orbit at (string - " << m.rotor_lobes
+    os << m.label << ": rotor " << quantity(m.rotor_mass, D::kMass, u) << ", eccentricity "
+       << quantity(m.rotor_eccentricity, D::kLength, u, units::Flavour::kSmallLength) << ", "
+       << m.rotor_lobes << ":" << m.rotor_lobes + 1 << " lobes, motor speed "
+       << rpm_text(motor_speed(m, o)) << "; orbit at (string - " << m.rotor_lobes
        << " x motor) rpm";
     out.push_back(os.str());
   }
@@ -67,9 +79,10 @@ void describe_sources(const ExcitationSources& s, const ForcedOptions& o,
     std::ostringstream os;
     os << s.bit_label << ": ";
     if (o.bit_displacement_amplitude > 0.0) {
-      os << "imposed displacement " << o.bit_displacement_amplitude << " m";
+      os << "imposed displacement "
+         << quantity(o.bit_displacement_amplitude, D::kLength, u, units::Flavour::kSmallLength);
     } else {
-      os << "force " << o.bit_force_amplitude << " N";
+      os << "force " << quantity(o.bit_force_amplitude, D::kForce, u);
     }
     os << " at " << s.bit_multiple << "x bit speed";
     out.push_back(os.str());
@@ -77,8 +90,10 @@ void describe_sources(const ExcitationSources& s, const ForcedOptions& o,
   for (std::size_t k = 0; k < o.point_loads.size(); ++k) {
     const HarmonicPointLoad& p = o.point_loads[k];
     std::ostringstream os;
-    os << "point load at " << p.distance_from_bit << " m: (" << p.force_hs << ", " << p.force_rs
-       << ", " << p.force_axial << ") N at " << p.multiple << "x string speed";
+    os << "point load at " << quantity(p.distance_from_bit, D::kLength, u, units::Flavour::kDepth)
+       << ": (" << quantity(p.force_hs, D::kForce, u) << ", " << quantity(p.force_rs, D::kForce, u)
+       << ", " << quantity(p.force_axial, D::kForce, u) << ") at " << p.multiple
+       << "x string speed";
     out.push_back(os.str());
   }
 }
@@ -87,25 +102,30 @@ void describe_sources(const ExcitationSources& s, const ForcedOptions& o,
 // and at what speed, and what it means for the numbers (docs/theory/forced.md section 4).
 std::vector<std::string> linearity_notes(const ForcedResult& r) {
   std::vector<std::string> out;
-  const auto where = [](const LinearityCheck& c) {
+  using D = units::Dimension;
+  const units::UnitSystem u = r.units;
+  const auto where = [u](const LinearityCheck& c) {
     std::ostringstream os;
-    os << " at " << c.string_speed / units::kRpm << " rpm in '" << c.component << "' "
-       << c.distance_from_bit << " m from bit";
+    os << " at " << rpm_text(c.string_speed) << " in '" << c.component << "' "
+       << quantity(c.distance_from_bit, D::kLength, u, units::Flavour::kDepth) << " from bit";
     return os.str();
   };
   if (r.worst_clearance.exceeded()) {
     const LinearityCheck& c = r.worst_clearance;
     std::ostringstream os;
-    os << "linear result is an UPPER BOUND: dynamic lateral amplitude " << c.dynamic
-       << " m = " << c.ratio << " x the radial clearance " << c.reference << " m" << where(c)
+    os << "linear result is an UPPER BOUND: dynamic lateral amplitude "
+       << quantity(c.dynamic, D::kLength, u, units::Flavour::kSmallLength) << " = "
+       << units::format_number(c.ratio, 3) << " x the radial clearance "
+       << quantity(c.reference, D::kLength, u, units::Flavour::kSmallLength) << where(c)
        << "; the string would hit the wall there, which the linear model cannot follow";
     out.push_back(os.str());
   }
   if (r.worst_contact_force.exceeded()) {
     const LinearityCheck& c = r.worst_contact_force;
     std::ostringstream os;
-    os << "linear result is an UPPER BOUND: dynamic contact force " << c.dynamic
-       << " N = " << c.ratio << " x the static contact force " << c.reference << " N" << where(c)
+    os << "linear result is an UPPER BOUND: dynamic contact force "
+       << quantity(c.dynamic, D::kForce, u) << " = " << units::format_number(c.ratio, 3)
+       << " x the static contact force " << quantity(c.reference, D::kForce, u) << where(c)
        << "; the string would lift off the wall (and hit it again) there, which the linear "
           "model cannot follow";
     out.push_back(os.str());
@@ -289,23 +309,46 @@ int ForcedResult::peak_index() const {
   return best;
 }
 
-std::string ForcedResult::summary() const {
+const char* const kNothingExcites =
+    "nothing excites this BHA: it has no mass imbalance, bend or mud-motor rotor data and the "
+    "case gives no bit force or point load; add one (a component's \"imbalance\", \"bend\" or "
+    "\"motor\" rotor data, or analysis.forced bit_force / point_loads, docs/file-format.md) or "
+    "run critical-speeds / modal for the resonances";
+
+Verdict ForcedResult::verdict() const {
+  if (!report.ok()) return {Validity::kOutsideModel, report.message};
+  if (excitations.empty()) return {Validity::kOutsideModel, kNothingExcites};
+  const int n = static_cast<int>(points.size());
+  int failed = 0;
+  for (const ForcedPoint& p : points)
+    failed += p.ok() ? 0 : 1;
   std::ostringstream os;
-  os << "forced response: " << status_name(report.status) << ", " << points.size()
-     << " sweep points";
-  if (!points.empty()) {
-    os << " (" << points.front().string_speed / units::kRpm << " to "
-       << points.back().string_speed / units::kRpm << " rpm)";
+  if (n > 0 && upper_bound_points >= n - failed && n - failed > 0) {
+    os << "the linear response is an upper bound at every sweep point: the string would hit or "
+          "lift off the wall (worst amplitude "
+       << units::format_number(worst_clearance.ratio, 3)
+       << " x the clearance), which only a time-domain simulation follows";
+    return {Validity::kOutsideModel, os.str()};
   }
-  const int p = peak_index();
-  if (p >= 0) {
-    const ForcedPoint& pt = points[p];
-    os << ", peak dynamic bending moment " << pt.max_bending_moment << " N.m at "
-       << pt.string_speed / units::kRpm << " rpm, " << pt.max_bending_moment_distance
-       << " m from bit (" << pt.max_bending_moment_component << ")";
+  if (upper_bound_points > 0 || failed > 0) {
+    if (upper_bound_points > 0) {
+      os << "the linear response is an upper bound at " << upper_bound_points << " of " << n
+         << " sweep points (the string would hit or lift off the wall there)";
+    }
+    if (failed > 0)
+      os << (upper_bound_points > 0 ? "; " : "") << failed << " of " << n << " sweep points failed";
+    return {Validity::kWarnings, os.str()};
   }
-  if (!report.ok()) os << ": " << report.message;
-  return os.str();
+  return {};
+}
+
+std::vector<std::string> forced_excitations(const model::Study& study,
+                                            const ForcedOptions& options) {
+  const StaticModel model(bend_free_study(study), options.statics);
+  const ExcitationSources sources = find_excitation_sources(model, study, options);
+  std::vector<std::string> out;
+  describe_sources(sources, options, study.units, out);
+  return out;
 }
 
 model::Study bend_free_study(const model::Study& study) {
@@ -334,6 +377,7 @@ ForcedResult forced_about_state(StaticsResult statics, const model::Study& study
   }
   ForcedResult res;
   res.options = options;
+  res.units = study.units;
   res.statics = std::move(statics);
   if (!res.statics.report.ok()) {
     res.report = res.statics.report;
@@ -354,12 +398,8 @@ ForcedResult forced_about_state(StaticsResult statics, const model::Study& study
   const ExcitationSources sources = find_excitation_sources(model, study, options);
   for (const std::string& s : sources.skipped)
     res.notes.push_back(s);
-  describe_sources(sources, options, res.excitations);
-  if (res.excitations.empty()) {
-    res.notes.push_back(
-        "no excitation: the BHA has no imbalance, bend or motor rotor data and no bit force or "
-        "point load is given");
-  }
+  describe_sources(sources, options, res.units, res.excitations);
+  if (res.excitations.empty()) return res;  // verdict(): nothing excites the model
   const ForcedLinearisation lin =
       linearise_for_forced(model, res.statics.state, std::move(ev.contacts), k.support);
   res.connections = find_connections(res.statics);
@@ -373,6 +413,13 @@ ForcedResult forced_about_state(StaticsResult statics, const model::Study& study
 ForcedResult analyse_forced(const model::Study& study, const ForcedOptions& options) {
   options.validate();
   const auto t0 = Clock::now();
+  if (forced_excitations(study, options).empty()) {
+    ForcedResult res;  // said at once, before the statics (verdict(): nothing excites it)
+    res.options = options;
+    res.units = study.units;
+    res.report.elapsed_seconds = seconds_since(t0);
+    return res;
+  }
   StaticsResult statics = forced_static_state(study, options);
   const double ts = seconds_since(t0);
   ForcedResult res = forced_about_state(std::move(statics), study, options);

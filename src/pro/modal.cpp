@@ -153,17 +153,6 @@ ModalResult analyse_modal(const model::Study& study, const ModalOptions& options
   return modal_about_state(analyse_statics(study, options.statics), options, k, label);
 }
 
-std::string ModalResult::summary() const {
-  std::ostringstream os;
-  os << "modal about the static state: " << status_name(report.status);
-  if (!modes.empty()) {
-    os << ", " << modes.size() << " modes, lowest " << modes.front().frequency_hz << " Hz ("
-       << mode_kind_name(modes.front().kind) << ")";
-  }
-  if (!report.ok()) os << ": " << report.message;
-  return os.str();
-}
-
 WobBuckling static_buckling_wob(const StaticsResult& statics, int count) {
   WobBuckling out;
   if (!statics.report.ok()) {

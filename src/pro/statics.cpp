@@ -138,18 +138,4 @@ StaticsResult analyse_statics(const model::Study& study, const StaticsOptions& o
   return res;
 }
 
-std::string StaticsResult::summary() const {
-  std::ostringstream os;
-  os << "statics: " << status_name(report.status);
-  if (report.ok()) {
-    os << ", " << contacts.size() << " contact nodes, bit side force " << bit.side_force
-       << " N (hs " << bit.side_force_hs << ", rs " << bit.side_force_rs << "), bit tilt "
-       << bit.tilt * 180.0 / 3.14159265358979323846 << " deg, " << newton_iterations
-       << " Newton iterations";
-  } else {
-    os << ": " << report.message;
-  }
-  return os.str();
-}
-
 }  // namespace bhadyn::pro

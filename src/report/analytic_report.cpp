@@ -58,13 +58,13 @@ Table natfreq_sections_table(const analytic::NatfreqResult& r) {
 Table natfreq_modes_table(const analytic::RodModesResult& modes, const std::string& kind) {
   Table t(kind == "axial" ? "Axial natural frequencies (undamped)"
                           : "Torsional natural frequencies (undamped)");
-  t.add_column(col("Mode", "mode", D::kDimensionless))
+  t.add_column(count_column("Mode", "mode"))
       .add_column(col("Frequency", "frequency_hz", D::kAngularVelocity, F::kDefault, 5, "Hz"))
       .add_column(col("Period", "period_s", D::kTime, F::kDefault, 5))
       .add_column(col("1x speed", "rpm_1x", D::kAngularVelocity, F::kDefault, 5, "rpm"));
   for (const analytic::RodMode& m : modes.modes) {
-    t.add_row({std::to_string(m.number), m.angular_frequency, 1.0 / m.frequency,
-               m.angular_frequency});
+    t.add_row(
+        {std::to_string(m.number), m.angular_frequency, 1.0 / m.frequency, m.angular_frequency});
   }
   return t;
 }
@@ -73,7 +73,7 @@ Table critical_speeds_table(const analytic::NatfreqResult& r) {
   Table t("Critical rotary speeds (natural frequency = multiple x rotary speed)");
   t.add_column(col("Speed", "rpm", D::kAngularVelocity, F::kDefault, 5, "rpm"))
       .add_column(col("Kind", "kind", D::kDimensionless))
-      .add_column(col("Mode", "mode", D::kDimensionless))
+      .add_column(count_column("Mode", "mode"))
       .add_column(col("Excitation", "excitation", D::kDimensionless))
       .add_column(col("Frequency", "frequency_hz", D::kAngularVelocity, F::kDefault, 5, "Hz"));
   for (const analytic::CriticalSpeed& c : r.critical_speeds) {

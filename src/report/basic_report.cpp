@@ -127,7 +127,7 @@ Table mode_table(const basic::ModalResult& r) {
   Table t(
       "Natural frequencies (straight hole; a lateral pair of equal frequency in the two "
       "planes is one row)");
-  t.add_column(col("Mode", "mode", Dimension::kDimensionless))
+  t.add_column(count_column("Mode", "mode"))
       .add_column(col("Frequency", "frequency", Dimension::kAngularVelocity, "Hz", 5))
       .add_column(col("Kind", "kind", Dimension::kDimensionless))
       .add_column(col("Plane", "plane", Dimension::kDimensionless))
@@ -154,7 +154,7 @@ Table critical_speed_table(const basic::CriticalSpeedResult& r) {
   t.add_column(col("Critical", "critical", Dimension::kAngularVelocity, "rpm", 4))
       .add_column(col("Band low", "band_low", Dimension::kAngularVelocity, "rpm", 4))
       .add_column(col("Band high", "band_high", Dimension::kAngularVelocity, "rpm", 4))
-      .add_column(col("Mode", "mode", Dimension::kDimensionless))
+      .add_column(count_column("Mode", "mode"))
       .add_column(col("Kind", "kind", Dimension::kDimensionless))
       .add_column(col("Frequency", "frequency", Dimension::kAngularVelocity, "Hz", 4))
       .add_column(col("Excitation", "excitation", Dimension::kDimensionless));

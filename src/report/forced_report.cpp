@@ -57,13 +57,63 @@ json linearity_json(const pro::ForcedResult& r) {
            check_json(r.worst_contact_force, "dynamic_contact_force_n", "static_contact_force_n")}};
 }
 
+// "status[: verdict]: reason" of a computed result.
+std::string headline(const char* what, const SolveReport& report, const Verdict& v) {
+  std::string s = std::string(what) + ": ";
+  if (!report.ok()) return s + status_name(report.status) + ": " + report.message;
+  s += validity_name(v.level);
+  if (!v.reason.empty()) s += ": " + v.reason;
+  return s;
+}
+
 }  // namespace
+
+json verdict_json(const Verdict& v) {
+  return {{"level", validity_key(v.level)}, {"reason", v.reason}};
+}
+
+std::string forced_summary(const pro::ForcedResult& r, units::UnitSystem system) {
+  std::ostringstream os;
+  os << headline("forced response", r.report, r.verdict());
+  if (r.points.empty()) return os.str();
+  os << ". " << r.points.size() << " sweep points ("
+     << format_number(rpm(r.points.front().string_speed), 4) << " to "
+     << format_number(rpm(r.points.back().string_speed), 4) << " rpm)";
+  const int p = r.peak_index();
+  if (p >= 0) {
+    const pro::ForcedPoint& pt = r.points[p];
+    os << ", peak dynamic bending moment "
+       << format_quantity(pt.max_bending_moment, D::kMoment, system, F::kDefault, 4) << " at "
+       << format_number(rpm(pt.string_speed), 4) << " rpm, "
+       << format_quantity(pt.max_bending_moment_distance, D::kLength, system, F::kDepth, 4)
+       << " from bit (" << pt.max_bending_moment_component << ")";
+  }
+  return os.str();
+}
+
+std::string forced_map_summary(const pro::ForcedMap& m, units::UnitSystem system) {
+  std::ostringstream os;
+  os << headline("forced map", m.report, m.verdict());
+  if (m.rows.empty()) return os.str();
+  os << ". String rpm x " << pro::forced_map_axis_name(m.axis) << ": " << m.rows.size() << " x "
+     << m.string_speed.size() << " cells";
+  if (m.moment_threshold > 0.0) {
+    int safe_cells = 0;
+    for (int r = 0; r < static_cast<int>(m.rows.size()); ++r)
+      for (int c = 0; c < static_cast<int>(m.string_speed.size()); ++c)
+        safe_cells += m.safe(r, c) ? 1 : 0;
+    os << ", " << safe_cells << " safe at "
+       << format_quantity(m.moment_threshold, D::kMoment, system, F::kDefault, 4);
+  }
+  return os.str();
+}
 
 json forced_json(const pro::ForcedResult& r, bool with_profiles) {
   json j;
   j["status"] = status_name(r.report.status);
   j["message"] = r.report.message;
-  j["summary"] = r.summary();
+  j["summary"] = forced_summary(r, r.units);
+  j["verdict"] = verdict_json(r.verdict());
   j["excitations"] = r.excitations;
   j["notes"] = r.notes;
   json speeds = json::array(), moment = json::array(), stress = json::array(), disp = json::array(),
@@ -287,7 +337,7 @@ Table forced_connection_table(const pro::ForcedResult& r) {
 
 Table forced_critical_speed_table(const pro::ForcedResult& r) {
   Table t("Critical speeds of the modes about the static state");
-  t.add_column(col("Mode", "mode", D::kDimensionless))
+  t.add_column(count_column("Mode", "mode"))
       .add_column(col("Kind", "kind", D::kDimensionless))
       .add_column(col("Frequency", "frequency_hz", D::kAngularVelocity, F::kDefault, 5, "Hz"))
       .add_column(col("Excitation", "label", D::kDimensionless))
@@ -301,8 +351,9 @@ Table forced_critical_speed_table(const pro::ForcedResult& r) {
 
 std::string forced_text(const pro::ForcedResult& r, units::UnitSystem system) {
   std::ostringstream os;
-  os << r.summary() << "\n\n";
-  os << "Excitations:\n";
+  os << forced_summary(r, system) << "\n";
+  if (r.excitations.empty()) return os.str();  // nothing excites the model: the headline says so
+  os << "\nExcitations:\n";
   if (r.excitations.empty()) os << "  (none)\n";
   for (const std::string& e : r.excitations)
     os << "  - " << e << "\n";
@@ -332,7 +383,9 @@ json forced_map_json(const pro::ForcedMap& m) {
   json j;
   j["status"] = status_name(m.report.status);
   j["message"] = m.report.message;
-  j["summary"] = m.summary();
+  j["summary"] = forced_map_summary(m, m.units);
+  j["verdict"] = verdict_json(m.verdict());
+  j["excitations"] = m.excitations;
   j["axis"] = pro::forced_map_axis_name(m.axis);
   json speeds = json::array();
   for (double w : m.string_speed)
@@ -350,6 +403,7 @@ json forced_map_json(const pro::ForcedMap& m) {
     }
     jr["status"] = status_name(row.status);
     jr["message"] = row.message;
+    jr["upper_bound_cells"] = row.upper_bound_cells;
     json mm = json::array(), cf = json::array(), ss = json::array(), safe = json::array();
     for (int c = 0; c < static_cast<int>(m.string_speed.size()); ++c) {
       mm.push_back(num(row.max_bending_moment[c]));
@@ -393,7 +447,9 @@ Table forced_map_table(const pro::ForcedMap& m) {
 
 std::string forced_map_text(const pro::ForcedMap& m, units::UnitSystem system) {
   std::ostringstream os;
-  os << m.summary() << "\n\n";
+  os << forced_map_summary(m, system) << "\n";
+  if (m.excitations.empty()) return os.str();
+  os << "\n";
   // Compact grid: rows = WOB / motor speed, columns = string rpm (every column up to 12).
   const int nc = static_cast<int>(m.string_speed.size());
   const int stride = std::max(1, (nc + 11) / 12);

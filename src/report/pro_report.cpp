@@ -1,6 +1,7 @@
 #include "bhadyn/report/pro_report.hpp"
 
 #include <cmath>
+#include <sstream>
 
 #include "bhadyn/basic/modal.hpp"
 #include "bhadyn/model/units.hpp"
@@ -74,6 +75,24 @@ Table statics_bit_table(const pro::StaticsResult& r) {
   return t;
 }
 
+std::string statics_summary(const pro::StaticsResult& r, units::UnitSystem system) {
+  std::ostringstream os;
+  os << "statics: " << status_name(r.report.status);
+  if (!r.report.ok()) {
+    os << ": " << r.report.message;
+    return os.str();
+  }
+  const auto force = [system](double n) {
+    return format_quantity(n, Dimension::kForce, system, units::Flavour::kDefault, 4);
+  };
+  os << ", " << r.contacts.size() << " contact nodes, bit side force " << force(r.bit.side_force)
+     << " (high side " << force(r.bit.side_force_hs) << ", right side "
+     << force(r.bit.side_force_rs) << "), bit tilt "
+     << format_quantity(r.bit.tilt, Dimension::kAngle, system, units::Flavour::kDefault, 4) << ", "
+     << r.newton_iterations << " Newton iterations";
+  return os.str();
+}
+
 nlohmann::json statics_json(const pro::StaticsResult& r) {
   nlohmann::json j;
   j["status"] = status_name(r.report.status);
@@ -134,7 +153,7 @@ std::string pro_mode_plane(const std::vector<pro::Mode>& modes, std::size_t i) {
 
 Table modal_mode_table(const pro::ModalResult& r) {
   Table t("Natural vibrations about the 3D static state");
-  t.add_column(col("Mode", "index", Dimension::kDimensionless))
+  t.add_column(count_column("Mode", "index"))
       .add_column(
           col("Frequency", "frequency_rad_s", Dimension::kAngularVelocity, Flavour::kDefault, "Hz"))
       .add_column(col("Kind", "kind", Dimension::kDimensionless))
@@ -153,7 +172,7 @@ Table modal_mode_table(const pro::ModalResult& r) {
 
 Table modal_critical_speed_table(const pro::ModalResult& r) {
   Table t("Critical speeds (60 f / k)");
-  t.add_column(col("Mode", "mode", Dimension::kDimensionless))
+  t.add_column(count_column("Mode", "mode"))
       .add_column(col("Kind", "kind", Dimension::kDimensionless))
       .add_column(col("Excitation", "label", Dimension::kDimensionless))
       .add_column(
@@ -167,6 +186,18 @@ Table modal_critical_speed_table(const pro::ModalResult& r) {
                c.rpm * units::kRpm, c.band_low * units::kRpm, c.band_high * units::kRpm});
   }
   return t;
+}
+
+std::string modal_summary(const pro::ModalResult& r) {
+  std::ostringstream os;
+  os << "modal about the static state: " << status_name(r.report.status);
+  if (!r.modes.empty()) {
+    os << ", " << r.modes.size() << " modes, lowest "
+       << format_number(r.modes.front().frequency_hz, 4) << " Hz ("
+       << pro::mode_kind_name(r.modes.front().kind) << ")";
+  }
+  if (!r.report.ok()) os << ": " << r.report.message;
+  return os.str();
 }
 
 nlohmann::json modal_json(const pro::ModalResult& r) {

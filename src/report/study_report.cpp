@@ -12,25 +12,20 @@ using D = units::Dimension;
 using F = units::Flavour;
 }  // namespace
 
-std::string display_quantity(double value_si, units::Dimension d, units::UnitSystem system,
-                             units::Flavour flavour) {
-  const units::UnitDef& u = units::default_unit(d, system, flavour);
-  return format_number(units::to_unit(value_si, u), 5) + " " + std::string(u.name);
-}
-
 Table bha_table(const model::Study& study) {
   Table t("BHA and drill string, bit first");
-  t.add_column({"#", "number", D::kDimensionless, F::kDefault, 4, ""})
-      .add_column({"Type", "type", D::kDimensionless, F::kDefault, 4, ""})
-      .add_column({"Name", "name", D::kDimensionless, F::kDefault, 4, ""})
-      .add_column({"Bottom from bit", "bottom_from_bit_m", D::kLength, F::kDefault, 5, ""})
-      .add_column({"Length", "length_m", D::kLength, F::kDefault, 5, ""})
-      .add_column({"OD", "od_m", D::kLength, F::kDiameter, 5, ""})
-      .add_column({"ID", "id_m", D::kLength, F::kDiameter, 5, ""})
-      .add_column({"Max OD", "max_od_m", D::kLength, F::kDiameter, 5, ""})
-      .add_column({"Weight", "mass_per_length_kg_per_m", D::kMassPerLength, F::kDefault, 4, ""})
+  t.add_column(count_column("#", "number"))
+      .add_column({"Type", "type", D::kDimensionless, F::kDefault, 4, "", false})
+      .add_column({"Name", "name", D::kDimensionless, F::kDefault, 4, "", false})
+      .add_column({"Bottom from bit", "bottom_from_bit_m", D::kLength, F::kDefault, 5, "", false})
+      .add_column({"Length", "length_m", D::kLength, F::kDefault, 5, "", false})
+      .add_column({"OD", "od_m", D::kLength, F::kDiameter, 5, "", false})
+      .add_column({"ID", "id_m", D::kLength, F::kDiameter, 5, "", false})
+      .add_column({"Max OD", "max_od_m", D::kLength, F::kDiameter, 5, "", false})
       .add_column(
-          {"Cum. buoyed weight", "cumulative_buoyed_weight_n", D::kForce, F::kDefault, 4, ""});
+          {"Weight", "mass_per_length_kg_per_m", D::kMassPerLength, F::kDefault, 4, "", false})
+      .add_column({"Cum. buoyed weight", "cumulative_buoyed_weight_n", D::kForce, F::kDefault, 4,
+                   "", false});
   const model::StringLayout layout =
       model::layout_string(study.bha, study.drill_string, model::bit_depth(study));
   double cumulative = 0.0;
@@ -49,12 +44,12 @@ Table bha_table(const model::Study& study) {
 
 Table hole_table(const model::Study& study) {
   Table t("Hole sections");
-  t.add_column({"Name", "name", D::kDimensionless, F::kDefault, 4, ""})
-      .add_column({"From MD", "md_top_m", D::kLength, F::kDepth, 6, ""})
-      .add_column({"To MD", "md_bottom_m", D::kLength, F::kDepth, 6, ""})
-      .add_column({"Diameter", "diameter_m", D::kLength, F::kDiameter, 5, ""})
-      .add_column({"Cased", "cased", D::kDimensionless, F::kDefault, 4, ""})
-      .add_column({"Friction", "friction_factor", D::kDimensionless, F::kDefault, 3, ""});
+  t.add_column({"Name", "name", D::kDimensionless, F::kDefault, 4, "", false})
+      .add_column({"From MD", "md_top_m", D::kLength, F::kDepth, 6, "", false})
+      .add_column({"To MD", "md_bottom_m", D::kLength, F::kDepth, 6, "", false})
+      .add_column({"Diameter", "diameter_m", D::kLength, F::kDiameter, 5, "", false})
+      .add_column({"Cased", "cased", D::kDimensionless, F::kDefault, 4, "", false})
+      .add_column({"Friction", "friction_factor", D::kDimensionless, F::kDefault, 3, "", false});
   for (const model::HoleSection& h : study.wellbore.hole_sections) {
     t.add_row({h.name, h.md_top, h.md_bottom, h.diameter, std::string(h.cased ? "yes" : "no"),
                h.friction_factor});
@@ -64,13 +59,13 @@ Table hole_table(const model::Study& study) {
 
 Table survey_table(const model::Trajectory& trajectory) {
   Table t("Survey, minimum curvature");
-  t.add_column({"MD", "md_m", D::kLength, F::kDepth, 7, ""})
-      .add_column({"Inc", "inc_rad", D::kAngle, F::kDefault, 5, ""})
-      .add_column({"Azi", "azi_rad", D::kAngle, F::kDefault, 5, ""})
-      .add_column({"TVD", "tvd_m", D::kLength, F::kDepth, 7, ""})
-      .add_column({"North", "north_m", D::kLength, F::kDepth, 6, ""})
-      .add_column({"East", "east_m", D::kLength, F::kDepth, 6, ""})
-      .add_column({"DLS", "dls_rad_per_m", D::kCurvature, F::kDefault, 4, ""});
+  t.add_column({"MD", "md_m", D::kLength, F::kDepth, 7, "", false})
+      .add_column({"Inc", "inc_rad", D::kAngle, F::kDefault, 5, "", false})
+      .add_column({"Azi", "azi_rad", D::kAngle, F::kDefault, 5, "", false})
+      .add_column({"TVD", "tvd_m", D::kLength, F::kDepth, 7, "", false})
+      .add_column({"North", "north_m", D::kLength, F::kDepth, 6, "", false})
+      .add_column({"East", "east_m", D::kLength, F::kDepth, 6, "", false})
+      .add_column({"DLS", "dls_rad_per_m", D::kCurvature, F::kDefault, 4, "", false});
   for (const model::TrajectoryStation& s : trajectory.stations()) {
     t.add_row({s.station.md, s.station.inclination, s.station.azimuth, s.position.z(),
                s.position.x(), s.position.y(), s.dls});
@@ -117,18 +112,17 @@ std::string to_text(const TrajectorySummary& s, units::UnitSystem system) {
   std::ostringstream os;
   os << "Trajectory (minimum curvature)\n"
      << "  stations:           " << s.station_count << ", MD "
-     << display_quantity(s.md_begin, D::kLength, system, F::kDepth) << " to "
-     << display_quantity(s.md_end, D::kLength, system, F::kDepth) << "\n"
-     << "  bit depth (MD):     " << display_quantity(s.bit_depth, D::kLength, system, F::kDepth)
+     << format_quantity(s.md_begin, D::kLength, system, F::kDepth) << " to "
+     << format_quantity(s.md_end, D::kLength, system, F::kDepth) << "\n"
+     << "  bit depth (MD):     " << format_quantity(s.bit_depth, D::kLength, system, F::kDepth)
      << "\n"
-     << "  TVD at bit:         " << display_quantity(s.tvd_at_bit, D::kLength, system, F::kDepth)
+     << "  TVD at bit:         " << format_quantity(s.tvd_at_bit, D::kLength, system, F::kDepth)
      << "\n"
-     << "  inclination at bit: " << display_quantity(s.inclination_at_bit, D::kAngle, system)
-     << "\n"
-     << "  max DLS:            " << display_quantity(s.max_dls, D::kCurvature, system);
+     << "  inclination at bit: " << format_quantity(s.inclination_at_bit, D::kAngle, system) << "\n"
+     << "  max DLS:            " << format_quantity(s.max_dls, D::kCurvature, system);
   if (s.max_dls > 0.0) {
-    os << " (interval ending at MD "
-       << display_quantity(s.max_dls_md, D::kLength, system, F::kDepth) << ")";
+    os << " (interval ending at MD " << format_quantity(s.max_dls_md, D::kLength, system, F::kDepth)
+       << ")";
   }
   os << "\n";
   return os.str();

@@ -9,22 +9,12 @@
 
 namespace bhadyn::report {
 
-std::string format_number(double value, int precision) {
-  // No value (a NaN "unknown", or +inf "no clearance, cannot buckle"): never print "nan" / "inf"
-  // as if they were numbers (tests/robustness); JSON writes null, CSV an empty cell.
-  if (!std::isfinite(value)) return "-";
-  if (value == 0.0) return "0";
-  const double mag = std::abs(value);
-  char buf[64];
-  if (mag >= 1e-3 && mag < 1e7) {
-    // Fixed notation with `precision` significant digits.
-    const int digits_before = static_cast<int>(std::floor(std::log10(mag))) + 1;
-    const int decimals = std::max(0, precision - digits_before);
-    std::snprintf(buf, sizeof buf, "%.*f", decimals, value);
-  } else {
-    std::snprintf(buf, sizeof buf, "%.*e", std::max(0, precision - 1), value);
-  }
-  return buf;
+Column count_column(std::string title, std::string json_key) {
+  Column c;
+  c.title = std::move(title);
+  c.json_key = std::move(json_key);
+  c.integer = true;
+  return c;
 }
 
 Table& Table::add_column(Column c) {
@@ -34,8 +24,8 @@ Table& Table::add_column(Column c) {
 }
 
 Table& Table::add_row(std::vector<Cell> cells) {
-  BHADYN_ASSERT(cells.size() == columns_.size(),
-                "row has " << cells.size() << " cells, table has " << columns_.size() << " columns");
+  BHADYN_ASSERT(cells.size() == columns_.size(), "row has " << cells.size() << " cells, table has "
+                                                            << columns_.size() << " columns");
   rows_.push_back(std::move(cells));
   return *this;
 }
@@ -56,6 +46,23 @@ double Table::display_value(const Column& c, double si, units::UnitSystem system
   return units::to_unit(si, units::default_unit(c.dimension, system, c.flavour));
 }
 
+std::vector<std::string> Table::column_text(std::size_t i, units::UnitSystem system) const {
+  const Column& c = columns_.at(i);
+  std::vector<double> numbers;
+  for (const auto& row : rows_) {
+    if (const double* v = std::get_if<double>(&row[i]))
+      numbers.push_back(display_value(c, *v, system));
+  }
+  const std::vector<std::string> formatted = format_column(numbers, c.precision, c.integer);
+  std::vector<std::string> out;
+  std::size_t k = 0;
+  for (const auto& row : rows_) {
+    out.push_back(std::holds_alternative<double>(row[i]) ? formatted[k++]
+                                                         : std::get<std::string>(row[i]));
+  }
+  return out;
+}
+
 namespace {
 std::string header_of(const Column& c, const std::string& unit) {
   return unit.empty() ? c.title : c.title + " [" + unit + "]";
@@ -65,22 +72,22 @@ std::string header_of(const Column& c, const std::string& unit) {
 std::string Table::to_text(units::UnitSystem system) const {
   std::vector<std::string> header;
   std::vector<std::vector<std::string>> body;
-  for (const Column& c : columns_) header.push_back(header_of(c, unit_label(c, system)));
-  for (const auto& row : rows_) {
+  for (const Column& c : columns_)
+    header.push_back(header_of(c, unit_label(c, system)));
+  std::vector<std::vector<std::string>> text_columns;
+  for (std::size_t i = 0; i < columns_.size(); ++i)
+    text_columns.push_back(column_text(i, system));
+  for (std::size_t r = 0; r < rows_.size(); ++r) {
     std::vector<std::string> line;
-    for (std::size_t i = 0; i < row.size(); ++i) {
-      if (const double* v = std::get_if<double>(&row[i])) {
-        line.push_back(format_number(display_value(columns_[i], *v, system), columns_[i].precision));
-      } else {
-        line.push_back(std::get<std::string>(row[i]));
-      }
-    }
+    for (std::size_t i = 0; i < columns_.size(); ++i)
+      line.push_back(text_columns[i][r]);
     body.push_back(std::move(line));
   }
   std::vector<std::size_t> width(columns_.size(), 0);
   for (std::size_t i = 0; i < columns_.size(); ++i) {
     width[i] = header[i].size();
-    for (const auto& line : body) width[i] = std::max(width[i], line[i].size());
+    for (const auto& line : body)
+      width[i] = std::max(width[i], line[i].size());
   }
   std::ostringstream os;
   if (!title_.empty()) os << title_ << "\n";
@@ -94,9 +101,11 @@ std::string Table::to_text(units::UnitSystem system) const {
   };
   emit(header, true);
   std::size_t total = 0;
-  for (std::size_t w : width) total += w + 2;
+  for (std::size_t w : width)
+    total += w + 2;
   os << std::string(total >= 2 ? total - 2 : 0, '-') << "\n";
-  for (const auto& line : body) emit(line, false);
+  for (const auto& line : body)
+    emit(line, false);
   return os.str();
 }
 
@@ -123,7 +132,9 @@ std::string Table::to_csv(units::UnitSystem system) const {
       os << (i ? "," : "");
       if (const double* v = std::get_if<double>(&row[i])) {
         if (!std::isfinite(*v)) continue;  // an empty cell
-        os << format_number(display_value(columns_[i], *v, system), std::max(columns_[i].precision, 8));
+        const double shown = display_value(columns_[i], *v, system);
+        os << (columns_[i].integer ? format_count(shown)
+                                   : format_number(shown, std::max(columns_[i].precision, 8)));
       } else {
         os << csv_escape(std::get<std::string>(row[i]));
       }
@@ -139,7 +150,8 @@ nlohmann::json Table::to_json() const {
     nlohmann::json obj = nlohmann::json::object();
     for (std::size_t i = 0; i < row.size(); ++i) {
       if (const double* v = std::get_if<double>(&row[i])) {
-        obj[columns_[i].json_key] = std::isfinite(*v) ? nlohmann::json(*v) : nlohmann::json(nullptr);
+        obj[columns_[i].json_key] =
+            std::isfinite(*v) ? nlohmann::json(*v) : nlohmann::json(nullptr);
       } else {
         obj[columns_[i].json_key] = std::get<std::string>(row[i]);
       }

@@ -136,7 +136,8 @@ TEST_P(Well, WobFromZeroToTheBucklingLoad) {
     o.wob = f * b.critical_wob;
     const StaticsResult r = analyse_statics(s, o);
     expect_clean(r);
-    std::cout << "  WOB " << o.wob << ": " << r.summary() << "\n";
+    std::cout << "  WOB " << o.wob << ": " << status_name(r.report.status) << " "
+              << r.report.message << "\n";
     ok += r.report.ok() ? 1 : 0;
   }
   EXPECT_GE(ok, 2);  // well below the (linearised) buckling load it must converge

@@ -13,6 +13,7 @@
 
 #include "bhadyn/io/case_file.hpp"
 #include "bhadyn/model/units.hpp"
+#include "bhadyn/pro/forced_map.hpp"
 #include "bhadyn/pro/forced_response.hpp"
 #include "bhadyn/report/forced_report.hpp"
 
@@ -137,6 +138,70 @@ TEST(ForcedCli, ForcedMapJson) {
     const double m = j["rows"][0]["max_dynamic_bending_moment_nm"][c].get<double>();
     EXPECT_EQ(j["rows"][0]["safe"][c].get<bool>(), m <= 60000.0);
   }
+}
+
+// Honest statuses (issue 16): on the motor example every sweep point is a linear upper bound
+// (amplitudes up to 12x the clearance), so the result is "outside the model's validity", never
+// "ok"; the reason says why in one sentence. The headline is in the case's (oilfield) units.
+TEST(ForcedVerdict, MotorExampleIsOutsideTheModelsValidity) {
+  const model::Study study = io::load_study(kMotorCase);
+  pro::ForcedOptions o = pro::ForcedOptions::from_study(study);
+  o.rpm = model::Range{40.0 * units::kRpm, 80.0 * units::kRpm, 2};
+  const pro::ForcedResult r = pro::analyse_forced(study, o);
+  ASSERT_TRUE(r.report.ok()) << r.report.message;
+  ASSERT_EQ(r.upper_bound_points, 3);
+  const Verdict v = r.verdict();
+  EXPECT_EQ(v.level, Validity::kOutsideModel);
+  EXPECT_NE(v.reason.find("upper bound at every sweep point"), std::string::npos) << v.reason;
+  const std::string head = report::forced_summary(r, study.units);
+  EXPECT_EQ(head.rfind("forced response: outside the model's validity: ", 0), 0u) << head;
+  EXPECT_NE(head.find(" ft.lbf at "), std::string::npos) << head;
+  EXPECT_EQ(head.find(" N.m"), std::string::npos) << head;
+  const nlohmann::json j = report::forced_json(r, false);
+  EXPECT_EQ(j["status"], "ok");
+  EXPECT_EQ(j["verdict"]["level"], "outside_validity");
+}
+
+// Some points upper bounds, some not: ok with warnings, and how many.
+TEST(ForcedVerdict, SomeUpperBoundPointsAreWarnings) {
+  pro::ForcedResult r;
+  r.excitations = {"imbalance"};
+  r.points.resize(4);
+  r.upper_bound_points = 1;
+  Verdict v = r.verdict();
+  EXPECT_EQ(v.level, Validity::kWarnings);
+  EXPECT_NE(v.reason.find("upper bound at 1 of 4 sweep points"), std::string::npos) << v.reason;
+  r.upper_bound_points = 0;
+  EXPECT_EQ(r.verdict().level, Validity::kOk);
+  r.points[2].status = SolveStatus::kSingular;
+  v = r.verdict();
+  EXPECT_EQ(v.level, Validity::kWarnings);
+  EXPECT_NE(v.reason.find("1 of 4 sweep points failed"), std::string::npos) << v.reason;
+  r.points[2].status = SolveStatus::kOk;
+  r.upper_bound_points = 4;
+  EXPECT_EQ(r.verdict().level, Validity::kOutsideModel);
+}
+
+// Nothing excites the rotary pendulum (no imbalance, bend, motor, bit force or point load):
+// forced says so at once, before any statics, with what to add, and sweeps no zeros.
+TEST(ForcedVerdict, NothingExcitesIsSaidAtOnce) {
+  const model::Study study = io::load_study(BHADYN_SOURCE_DIR "/examples/rotary-pendulum-12in.json");
+  const pro::ForcedOptions o = pro::ForcedOptions::from_study(study);
+  EXPECT_TRUE(pro::forced_excitations(study, o).empty());
+  const pro::ForcedResult r = pro::analyse_forced(study, o);
+  EXPECT_TRUE(r.report.ok());
+  EXPECT_TRUE(r.points.empty());
+  EXPECT_TRUE(r.statics.nodes.empty());  // no statics was solved
+  const Verdict v = r.verdict();
+  EXPECT_EQ(v.level, Validity::kOutsideModel);
+  EXPECT_NE(v.reason.find("nothing excites this BHA"), std::string::npos);
+  EXPECT_NE(v.reason.find("imbalance"), std::string::npos);
+  const pro::ForcedMap m = pro::analyse_forced_map(study, pro::ForcedMapOptions::from_study(study));
+  EXPECT_TRUE(m.rows.empty());
+  EXPECT_EQ(m.verdict().level, Validity::kOutsideModel);
+  // The motor example has excitations.
+  const model::Study motor = io::load_study(kMotorCase);
+  EXPECT_FALSE(pro::forced_excitations(motor, pro::ForcedOptions::from_study(motor)).empty());
 }
 
 }  // namespace

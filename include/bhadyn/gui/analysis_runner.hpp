@@ -41,6 +41,7 @@ struct AnalysisOutput {
   std::string id;
   std::string title;                  // "Critical speeds"
   SolveReport report;                 // status and the one-line message shown in the status bar
+  Verdict verdict;                    // the analysis' own validity checks (shown with the status)
   std::vector<std::string> details;   // lines shown in the analysis panel
   std::vector<report::Table> tables;  // result tables (the CLI's), shown in display units
   std::vector<render::PlotSpec> plots;

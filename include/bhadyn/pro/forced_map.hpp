@@ -43,6 +43,7 @@ struct ForcedMapRow {
   std::vector<double> max_contact_force;     // [N] per string speed
   std::vector<double> max_bending_stress;    // [Pa] per string speed
   std::vector<double> lateral_critical_rpm;  // [rpm] 1x lateral critical speeds of this row
+  int upper_bound_cells = 0;  // cells whose linear response is an upper bound (ForcedResult)
 };
 
 struct ForcedMap {
@@ -52,13 +53,17 @@ struct ForcedMap {
   std::vector<ForcedMapRow> rows;
   double moment_threshold = 0.0;  // [N.m]
   double seconds = 0.0;
+  std::vector<std::string> excitations;  // of the case, in plain words (empty: nothing excites it)
+  units::UnitSystem units = units::UnitSystem::kSi;  // the case's, for the plain-words texts
   // Cell safety (row r, column c): valid row and moment <= threshold (always true without one).
   bool safe(int r, int c) const;
-  std::string summary() const;
+  // As ForcedResult::verdict(): outside the model's validity when nothing excites the model or
+  // every valid cell is a linear upper bound, ok with warnings when some are or rows failed.
+  Verdict verdict() const;
 };
 
-// Called with (row, rows) before row `row` of `rows` is solved. It may throw to abandon the map between rows (the GUI's Cancel): the exception leaves
-// analyse_forced_map and nothing is returned.
+// Called with (row, rows) before row `row` of `rows` is solved. It may throw to abandon the map
+// between rows (the GUI's Cancel): the exception leaves analyse_forced_map and nothing is returned.
 using ForcedMapProgress = std::function<void(int row, int rows)>;
 
 ForcedMap analyse_forced_map(const model::Study& study, const ForcedMapOptions& options,

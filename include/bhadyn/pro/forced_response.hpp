@@ -130,6 +130,7 @@ struct ForcedConnection {
 struct ForcedResult {
   SolveReport report;  // statics failure, modal failure (warning only), solve failures
   ForcedOptions options;
+  units::UnitSystem units = units::UnitSystem::kSi;  // the case's: the plain-words texts use it
   StaticsResult statics;
   std::vector<double> natural_frequencies_hz;  // modes about the static state (mode_count)
   std::vector<ModeKind> mode_kinds;
@@ -152,8 +153,19 @@ struct ForcedResult {
   double solve_seconds = 0.0;  // of which: assembly of A(omega), factorisation and solve
   // Index of the sweep point with the largest max_bending_moment (-1 when none is valid).
   int peak_index() const;
-  std::string summary() const;
+  // What the result is worth by the analysis' own checks (model/status.hpp): outside the
+  // model's validity when nothing excites the model or every sweep point is a linear upper bound
+  // (the string hits or lifts off the wall), ok with warnings when some points are upper bounds
+  // or failed. Meaningful when report.ok(); a failed report gives kOutsideModel with its message.
+  Verdict verdict() const;
 };
+
+// The excitations of the case in plain words, found on the model without solving anything
+// (empty: nothing excites it, and forced / forced-map say so at once instead of sweeping zeros).
+std::vector<std::string> forced_excitations(const model::Study& study,
+                                            const ForcedOptions& options);
+// The sentence that says nothing excites the model, and what to add.
+extern const char* const kNothingExcites;
 
 // Statics of the bend-free string (forced_static_state), modes (mode_count) and the sweep.
 ForcedResult analyse_forced(const model::Study& study, const ForcedOptions& options);

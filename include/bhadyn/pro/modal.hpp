@@ -70,7 +70,6 @@ struct ModalResult {
   int bit_multiple = 0;
   int free_dof_count = 0;  // modal DOFs (after the statics' constraints and the supports)
   double solve_seconds = 0.0;
-  std::string summary() const;
 };
 
 ModalResult analyse_modal(const model::Study& study, const ModalOptions& options);

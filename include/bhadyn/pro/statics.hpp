@@ -83,7 +83,6 @@ struct StaticsResult {
   double top_torque = 0.0;  // [N.m] torque at the model top
   int newton_iterations = 0;
   int step_cuts = 0;
-  std::string summary() const;  // one line
 };
 
 StaticsResult analyse_statics(const model::Study& study, const StaticsOptions& options);

@@ -3,7 +3,8 @@
 // JSON (everything, SI with the unit in the key), tables (text / CSV) and a text summary.
 //
 // forced_json():
-//   {"status", "message", "summary", "excitations": [...], "notes": [...],
+//   {"status", "message", "summary", "verdict": {"level": "ok" | "warnings" | "outside_validity",
+//    "reason"}, "excitations": [...], "notes": [...],
 //    "rpm": [...], "max_dynamic_bending_moment_nm": [...], "max_dynamic_bending_stress_pa": [...],
 //    "max_displacement_amplitude_m": [...], "max_contact_force_amplitude_n": [...],
 //    "max_axial_force_amplitude_n": [...], "max_linearity_ratio": [...],
@@ -26,7 +27,8 @@
 //                  "displacement_amplitude_m", ...}]}],
 //    "timing": {...}}
 // forced_map_json():
-//   {"status", "message", "axis", "rpm": [...], "rows": [{"wob_n" | "motor_rpm", "status",
+//   {"status", "message", "summary", "verdict": {...}, "excitations": [...], "axis", "rpm": [...],
+//    "rows": [{"wob_n" | "motor_rpm", "status", "upper_bound_cells",
 //    "max_dynamic_bending_moment_nm": [...], "max_contact_force_amplitude_n": [...], "safe": [...],
 //    "lateral_critical_rpm": [...]}], "moment_threshold_nm"}
 
@@ -40,6 +42,12 @@
 namespace bhadyn::report {
 
 nlohmann::json forced_json(const pro::ForcedResult& r, bool with_profiles = true);
+// The headline in the case's unit system: status and verdict, then the sweep and its peak:
+// "forced response: outside the model's validity: the linear response is ... . 161 sweep points
+// (20 to 180 rpm), peak dynamic bending moment 102800 ft.lbf at 178 rpm, 50.37 ft from bit (...)".
+std::string forced_summary(const pro::ForcedResult& r, units::UnitSystem system);
+std::string forced_map_summary(const pro::ForcedMap& m, units::UnitSystem system);
+nlohmann::json verdict_json(const Verdict& v);
 
 // Resonance curve: one row per sweep point (rpm, maxima over the BHA, where, linearity).
 Table forced_sweep_table(const pro::ForcedResult& r);

@@ -43,8 +43,4 @@ TrajectorySummary trajectory_summary(const model::Study& study);
 std::string to_text(const TrajectorySummary& s, units::UnitSystem system);
 nlohmann::json to_json(const TrajectorySummary& s);
 
-// "6.75 in" for display (5 significant digits).
-std::string display_quantity(double value_si, units::Dimension d, units::UnitSystem system,
-                             units::Flavour flavour = units::Flavour::kDefault);
-
 }  // namespace bhadyn::report

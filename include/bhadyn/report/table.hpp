@@ -8,9 +8,17 @@
 #include <variant>
 #include <vector>
 
+#include "bhadyn/model/format.hpp"
 #include "bhadyn/model/units.hpp"
 
 namespace bhadyn::report {
+
+// The one formatter (model/format.hpp), by its short names inside report.
+using units::format_column;
+using units::format_count;
+using units::format_diameter;
+using units::format_number;
+using units::format_quantity;
 
 struct Column {
   std::string title;     // "Distance from bit"
@@ -20,7 +28,11 @@ struct Column {
   int precision = 4;  // significant digits in text and CSV
   // Optional fixed display unit (e.g. "Hz" for frequencies); otherwise the system's default.
   std::string unit_override;
+  bool integer = false;  // a count (mode number, iterations): whole numbers in text and CSV
 };
+
+// A column of whole numbers (mode numbers, counts).
+Column count_column(std::string title, std::string json_key);
 
 using Cell = std::variant<double, std::string>;
 
@@ -44,6 +56,9 @@ class Table {
 
   // The display unit of a column in a system.
   std::string unit_label(const Column& c, units::UnitSystem system) const;
+  // The cells of column `i` as text in a system (format_column: one number of decimals per
+  // column; texts unchanged).
+  std::vector<std::string> column_text(std::size_t i, units::UnitSystem system) const;
 
  private:
   double display_value(const Column& c, double si, units::UnitSystem system) const;
@@ -51,9 +66,5 @@ class Table {
   std::vector<Column> columns_;
   std::vector<std::vector<Cell>> rows_;
 };
-
-// Formats a number with `precision` significant digits, without trailing zeros noise; "-" for a
-// non-finite value (no value).
-std::string format_number(double value, int precision);
 
 }  // namespace bhadyn::report
