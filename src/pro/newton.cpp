@@ -62,6 +62,20 @@ struct Increment {
   double residual = 0.0;
 };
 
+// Pseudo-transient continuation constants (docs/theory/statics.md 5.4).
+constexpr double kPseudoStiffnessRatio = 1e-3;  // [-] c_0 / (trace K_t / trace M)
+constexpr int kRelaxIterations = 4;             // pseudo-time steps per increment / max_iterations
+constexpr int kMaxPerturbations = 3;            // imperfections per increment
+constexpr double kImperfection = 0.1;           // [-] imperfection amplitude / least clearance
+constexpr double kRejectGrowth = 10.0;          // [-] residual growth that rejects a step
+constexpr double kCyclingShift = 1e-4;          // [-] least c / c_0 when the residual jumps
+constexpr int kMaxFailedRelaxations = 2;        // then the solve stops with its status
+
+double tangent_mass_ratio(const fem::PatternAssembler& tangent, const fem::SparseMatrix& mass) {
+  const double tm = mass.diagonal().sum();
+  return tm > 0.0 ? std::abs(tangent.matrix().diagonal().sum()) / tm : 1.0;  // [1/s^2]
+}
+
 std::string where(const StaticModel& model, int dof) {
   if (dof < 0) return "nowhere";
   const int node = fem::dof_node(dof);
@@ -201,19 +215,161 @@ EquilibriumSolution solve_stepped(const StaticModel& model, Eigen::VectorXd star
     return inc;
   };
 
+  // Pseudo-transient continuation (docs/theory/statics.md 5.4): the stable path follower.
+  const fem::SparseMatrix mass = bc.reduce(model.mass());
+  StepSolver shifted_solver(model.has_friction());
+  double c_start = 1.0;   // [1/s^2] set from the tangent at the start of each relaxation
+  double c_floor = 1e-9;  // [1/s^2]
+  auto factorize_shifted = [&](double& c) {
+    // K_t + c M, c raised until it is positive definite (symmetric case: inertia counted).
+    for (int tries = 0; tries < 40; ++tries) {
+      std::string why;
+      const fem::SparseMatrix s = tangent.matrix() + c * mass;
+      if (shifted_solver.factorize(s, why) && shifted_solver.negative() == 0) return true;
+      c = std::max(2.0 * c, c_floor);
+    }
+    return false;
+  };
+  // Imperfection along the most unstable mode of (K_t, M): inverse iteration with the positive
+  // definite K_t + c M converges to the lowest eigenvalue, the most negative one.
+  auto imperfection = [&]() {
+    const int n = static_cast<int>(mass.rows());
+    Eigen::VectorXd x(n);
+    for (int i = 0; i < n; ++i)
+      x(i) = std::sin(1.7 * i + 0.3) + std::cos(0.37 * i);  // deterministic, all modes present
+    for (int k = 0; k < 12; ++k) {
+      x = shifted_solver.solve(mass * x);
+      x /= x.norm();
+    }
+    Eigen::VectorXd full = bc.expand(x);
+    double lateral = 0.0, clearance = 1e30;
+    for (int i = 0; i < model.mesh().node_count(); ++i) {
+      lateral = std::max(lateral, full.segment<2>(6 * i).norm());
+      const ContactPoint& cp = model.contact_points()[i];
+      if (cp.active && cp.clearance > 0.0) clearance = std::min(clearance, cp.clearance);
+    }
+    if (clearance > 1e29) clearance = 0.01;  // [m] no wall: 1 cm
+    return Eigen::VectorXd((kImperfection * clearance / std::max(lateral, 1e-300)) * full);
+  };
+
+  auto relax = [&](double lambda, Eigen::VectorXd& u, bool perturb) {
+    Increment inc;
+    ModelEvaluation ev;
+    Eigen::VectorXd r = reduced_residual(u, lambda, &ev, true);
+    const double f_ref = std::max({(lambda * model.external_load()).norm(), r.norm(), 1.0});
+    c_start = kPseudoStiffnessRatio * tangent_mass_ratio(tangent, mass);
+    c_floor = 1e-9 * c_start;
+    double c = c_start;
+    int perturbations = 0;
+    const int budget = kRelaxIterations * max_iterations;
+    for (int it = 1; it <= budget; ++it) {
+      inc.iterations = it;
+      // The shift is probed lower each step and raised x2 until K_t + c M is positive definite:
+      // on an unstable state c stays within x2 of the most negative eigenvalue of (K_t, M), the
+      // fastest escape along its mode that backward Euler allows; on a stable one c -> 0, Newton.
+      c *= 0.5;
+      if (!factorize_shifted(c)) {
+        inc.singular = true;
+        inc.why = "no positive definite pseudo-transient matrix K_t + c M";
+        inc.residual = r.norm();
+        return inc;
+      }
+      if (perturb) {
+        u += imperfection();
+        perturb = false;
+        ++perturbations;
+        r = reduced_residual(u, lambda, &ev, true);
+        --it;
+        continue;
+      }
+      const Eigen::VectorXd du = shifted_solver.solve(-r);
+      if (!du.allFinite()) {
+        inc.singular = true;
+        inc.why = "the pseudo-transient step is not finite";
+        return inc;
+      }
+      const Eigen::VectorXd du_full = bc.expand(du);
+      const double alpha = std::min(1.0, model.step_limit_factor(du_full));
+      const Eigen::VectorXd u_trial = u + alpha * du_full;
+      ModelEvaluation ev_trial;
+      const Eigen::VectorXd r_trial = reduced_residual(u_trial, lambda, &ev_trial, true);
+      const double r0 = r.norm(), r1 = r_trial.norm();
+      if (!std::isfinite(r1) || r1 > kRejectGrowth * std::max(r0, 1e-3 * f_ref)) {
+        c = std::max(8.0 * c, c_floor);  // too long a pseudo-time step: shorter, same state
+        reduced_residual(u, lambda, &ev, true);
+        continue;
+      }
+      u = u_trial;
+      r = r_trial;
+      ev = std::move(ev_trial);
+      const double step = alpha * du.lpNorm<Eigen::Infinity>();
+      inc.residual = r1;
+      sol.report.history.push_back(
+          {static_cast<int>(sol.report.history.size()) + 1, lambda, inc.residual, step});
+      // Switched evolution relaxation: the pseudo-time step grows as the residual falls, so the
+      // march ends in Newton iterations (c -> 0) once the state is near a stable equilibrium.
+      // It does not shrink while the residual grows slowly (leaving an unstable state raises
+      // ||r|| until the wall stops the mode); a residual that jumps (x2 per step: a contact set
+      // cycling under Newton steps) is damped with a shorter pseudo-time step.
+      const double ratio = std::clamp(r1 / std::max(r0, 1e-300), 1.0 / 4.0, 1.0);
+      c *= ratio * ratio;
+      if (r1 > 2.0 * r0) c = std::max(8.0 * c, kCyclingShift * c_start);
+      if (c < c_floor) c = 0.0;
+      if (increment_converged({inc.residual, f_ref, f_scale, step, u.lpNorm<Eigen::Infinity>()},
+                              o)) {
+        std::string why;
+        const int negative = solver.factorize(tangent.matrix(), why) ? solver.negative() : 0;
+        if (negative == 0) {
+          sol.negative_pivots = 0;
+          inc.converged = true;
+          return inc;
+        }
+        if (perturbations >= kMaxPerturbations) break;
+        perturb = true;  // an unstable equilibrium again: leave it along its unstable mode
+        c = std::max(c, c_start);
+      }
+    }
+    inc.why = "no stable equilibrium in " + std::to_string(budget) + " pseudo-transient steps";
+    return inc;
+  };
+
   const double initial_step = 1.0 / o.load_steps;
   double step = initial_step;
   double lambda = lambda_start;
   if (lambda >= 1.0) lambda = 1.0 - step;  // a final solve at lambda = 1
   int cuts_in_row = 0;
+  int failed_relaxations = 0;
   int easy = 0;
   std::string last_why;
   double last_residual = 0.0;
   while (lambda < 1.0) {
     const double target = std::min(1.0, lambda + step);
     Eigen::VectorXd u = sol.u;
-    const Increment inc = run_increment(target, u);
+    Increment inc = run_increment(target, u);
     sol.total_iterations += inc.iterations;
+    if (o.follow_post_buckling && (!inc.converged || sol.negative_pivots > 0)) {
+      // Unstable (buckled) or no Newton convergence: relax in pseudo-time, from the unstable
+      // equilibrium with an imperfection, or from the last converged state.
+      const bool unstable = inc.converged;
+      Eigen::VectorXd v = unstable ? u : sol.u;
+      const int negative = sol.negative_pivots;
+      const Increment relaxed = relax(target, v, unstable);
+      sol.total_iterations += relaxed.iterations;
+      ++sol.relaxations;
+      if (relaxed.converged) {
+        u = v;
+        inc = relaxed;
+      } else {
+        sol.negative_pivots = negative;
+        if (++failed_relaxations >= kMaxFailedRelaxations) {
+          // Newton and the pseudo-transient march both failed twice: cutting the load further
+          // only moves a cycling contact set to a smaller load (the rotary example at 150 klbf
+          // cut 68 times in 140 s); stop with the status.
+          inc.why = relaxed.why + " (and Newton: " + inc.why + ")";
+          cuts_in_row = o.max_step_cuts;
+        }
+      }
+    }
     last_residual = inc.residual;
     if (inc.converged) {
       sol.u = u;
@@ -270,6 +426,7 @@ EquilibriumSolution solve_stepped(const StaticModel& model, Eigen::VectorXd star
   } else {
     os << "converged in " << sol.total_iterations << " Newton iterations, "
        << sol.report.history.size() << " records, " << sol.step_cuts << " step cuts";
+    if (sol.relaxations > 0) os << ", " << sol.relaxations << " increments relaxed in pseudo-time";
   }
   sol.report.message = os.str();
   sol.report.elapsed_seconds =
@@ -297,14 +454,22 @@ EquilibriumSolution solve_from(const StaticModel& model, const Eigen::VectorXd& 
                                sol.report.history.end());
     next.total_iterations += sol.total_iterations;
     next.step_cuts += sol.step_cuts;
+    next.relaxations += sol.relaxations;
     next.report.elapsed_seconds += sol.report.elapsed_seconds;
     sol = std::move(next);
     if (last) break;
   }
   if (sol.report.ok() || sol.report.status == SolveStatus::kUnstable) {
     std::ostringstream os;
-    os << sol.report.message << " (penalty continuation from " << kSoftPenalty << " to " << k_max
-       << " N/m)";
+    if (sol.report.ok()) {  // the totals of all stages, not the last stage's
+      os << "converged in " << sol.total_iterations << " Newton iterations, "
+         << sol.report.history.size() << " records, " << sol.step_cuts << " step cuts";
+      if (sol.relaxations > 0)
+        os << ", " << sol.relaxations << " increments relaxed in pseudo-time";
+    } else {
+      os << sol.report.message;
+    }
+    os << " (penalty continuation from " << kSoftPenalty << " to " << k_max << " N/m)";
     sol.report.message = os.str();
   }
   return sol;

@@ -141,11 +141,24 @@ TEST(PaslayBogy, LinearisedBucklingOfAPipeWithFreeEndsOnTheWall) {
   std::cout << "buckling WOB, free ends " << b.critical_wob << " (Hetenyi free end " << ref
             << "), error " << error << "\n";
   EXPECT_LT(error, 0.02);
-  // Statics above that load: the straight state is reported unstable, never as a result.
+  // Statics above that load with Newton alone: the straight state is reported unstable, never
+  // as a result.
   o.wob = 1.1 * b.critical_wob;
+  o.follow_post_buckling = false;
   const StaticsResult above = analyse_statics(study, o);
   EXPECT_EQ(above.report.status, SolveStatus::kUnstable) << above.report.message;
   EXPECT_TRUE(above.nodes.empty());
+  // With the post-buckling follower (the default) the statics leave it for a stable buckled
+  // state: the free end snakes off the low side.
+  o.follow_post_buckling = true;
+  const StaticsResult buckled = analyse_statics(study, o);
+  ASSERT_TRUE(buckled.report.ok()) << buckled.report.message;
+  double lateral = 0.0;  // [m]
+  for (const StaticsNode& n : buckled.nodes)
+    lateral = std::max(lateral, std::abs(n.deflection_rs));
+  std::cout << "1.1 x buckling WOB: largest deflection across the low side " << lateral << " m, "
+            << buckled.report.message << "\n";
+  EXPECT_GT(lateral, 1e-3);
 }
 
 TEST(Consistency, NoContactStraightHoleMatchesTheFeCore) {

@@ -66,13 +66,34 @@ TEST(TopSupportFailure, FreeTopBlamesTheTopNotTheHoleSizes) {
   // Started off the wall (soft-string start off), a free top is a mechanism: the statics fail,
   // and the hint says why and what to do.
   StaticsOptions o = pendulum_options(25.0, StaticsTop::kFree);
+  // Newton alone (the pseudo-transient follower off, it relaxes the mechanism onto the wall).
   o.soft_string_start = false;
   o.max_step_cuts = 1;
   o.max_iterations = 8;
+  o.follow_post_buckling = false;
   const StaticsResult r = analyse_statics(pendulum_study(), o);
   ASSERT_FALSE(r.report.ok());
   EXPECT_EQ(r.report.message.find("hole sizes"), std::string::npos) << r.report.message;
   EXPECT_NE(r.report.message.find("guided"), std::string::npos) << r.report.message;
+}
+
+TEST(TopSupportFailure, FreeTopStartedOffTheWallRelaxesOntoIt) {
+  // The same start with the pseudo-transient follower (docs/theory/statics.md 5, "Post-buckling"):
+  // the mass term K_t + c M holds the mechanism, the string pivots onto the wall and ends in the
+  // state of the soft-string start (the kFree case above).
+  StaticsOptions o = pendulum_options(25.0, StaticsTop::kFree);
+  const StaticsResult reference = analyse_statics(pendulum_study(), o);
+  ASSERT_TRUE(reference.report.ok()) << reference.report.message;
+  o.soft_string_start = false;
+  o.max_step_cuts = 1;
+  o.max_iterations = 8;
+  const StaticsResult r = analyse_statics(pendulum_study(), o);
+  ASSERT_TRUE(r.report.ok()) << r.report.message;
+  EXPECT_NE(r.report.message.find("relaxed in pseudo-time"), std::string::npos);
+  std::cout << "free top from the axis: bit side force " << r.bit.side_force
+            << " N (soft-string start " << reference.bit.side_force << "), " << r.report.message
+            << "\n";
+  EXPECT_LT(testing::rel(r.bit.side_force, reference.bit.side_force), 1e-4);
 }
 
 }  // namespace

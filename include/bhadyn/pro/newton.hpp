@@ -14,6 +14,11 @@
 //    1 N)) and ||du||_inf <= displacement_tolerance + 1e-9 ||u||_inf, or whatever the step when
 //    ||r||_2 <= 1e-2 force_tolerance ||f_ext(lambda = 1)|| (near buckling the tangent is nearly
 //    singular and round-off residuals still give large steps).
+//  - Post-buckling (StaticsOptions::follow_post_buckling): an increment whose Newton state is
+//    unstable (negative pivots) or that Newton does not converge is relaxed in pseudo-time,
+//    (K_t + c M) du = -r with c kept just above the most negative eigenvalue of (K_t, M) and
+//    falling to 0 (Newton) near a stable state, from an imperfection along the unstable mode
+//    (docs/theory/statics.md 5, "Post-buckling").
 // Failure is a status with the history, the last residual and where the worst residual sits.
 
 #include <Eigen/Core>
@@ -30,6 +35,7 @@ struct EquilibriumSolution {
   double load_factor = 0.0;  // lambda reached (1 on success)
   int total_iterations = 0;
   int step_cuts = 0;
+  int relaxations = 0;      // increments relaxed in pseudo-time (post-buckling path follower)
   int negative_pivots = 0;  // negative eigenvalues of the final tangent (0 = stable equilibrium)
   int worst_dof = -1;       // global DOF of the largest residual entry at the end
 };

@@ -45,6 +45,11 @@ struct StaticsOptions {
   double force_tolerance = 1e-6;         // [-] ||r|| relative to the load norm
   double displacement_tolerance = 1e-8;  // [m] ||du||_inf (plus 1e-9 ||u||_inf)
   bool line_search = true;
+  // Follow the stable post-buckling path (docs/theory/statics.md 5.4): an increment whose Newton
+  // state is unstable (negative pivots of the tangent) or that does not converge is relaxed in
+  // pseudo-time from there, (K_t + c M) du = -r, with a small imperfection along the unstable
+  // mode. Off: the straight (unstable) state past buckling is reported kUnstable.
+  bool follow_post_buckling = true;
 
   // Options from the study: operating WOB and torque, analysis.statics (friction mode and
   // factor, bit and top supports, solver settings), analysis.mesh and analysis.modal.added_mass.
