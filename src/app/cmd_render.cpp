@@ -6,6 +6,7 @@
 
 #include <iostream>
 
+#include "bhadyn/io/atomic_file.hpp"
 #include "bhadyn/model/error.hpp"
 #include "bhadyn/render/plot_catalog.hpp"
 #include "bhadyn/study/analysis.hpp"
@@ -22,7 +23,8 @@ struct RenderOptions {
   std::string output;
   std::string size = "1200x700";
   float scale = 1.0f;
-  double rpm = 0.0;  // [rpm] dynamic-bending-moment: the string speed; 0 = the operating rpm
+  double rpm = 0.0;    // [rpm] dynamic-bending-moment: the string speed; 0 = the operating rpm
+  std::string layout;  // file for the panels' data -> pixel transforms; empty = none
 };
 
 int run_render(const RenderOptions& o) {
@@ -58,8 +60,10 @@ int run_render(const RenderOptions& o) {
     std::cerr << "error: " << e.what() << "\n";
     return kExitNumerical;
   }
-  const render::Image img = render::render_panels(panels, w, h, ui);
+  std::vector<render::PlotLayout> layouts;
+  const render::Image img = render::render_panels(panels, w, h, ui, &layouts);
   render::write_png(o.output, img);
+  if (!o.layout.empty()) io::write_file_atomic(o.layout, render::layout_text(layouts));
   std::cout << "wrote " << o.output << " (" << w << "x" << h << ", " << o.plot << ")\n";
   return kExitOk;
 }
@@ -76,6 +80,8 @@ const Registrar registrar{
                   ->capture_default_str();
               cmd.add_option("--rpm", o->rpm,
                              "dynamic-bending-moment: string speed [rpm] (default: operating)");
+              cmd.add_option("--layout", o->layout,
+                             "Also write each panel's data area and data range (text) to FILE");
               cmd.add_option("--units", o->common.units, "oilfield or si (default: the case's)")
                   ->check(CLI::IsMember({"oilfield", "si"}));
               return [o] { return run_render(*o); };

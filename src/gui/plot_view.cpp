@@ -36,8 +36,8 @@ void plot_view(const char* id, const render::PlotSpec& spec, ImVec2 size) {
   ImGui::PopID();
   render::PlotStyle style;
   style.scale = ImGui::GetFontSize() / 16.0f;
-  render::draw_plot(ImGui::GetWindowDrawList(), p0, ImVec2(p0.x + size.x, p0.y + size.y), spec,
-                    style);
+  automation().record_plot(render::draw_plot(ImGui::GetWindowDrawList(), p0,
+                                             ImVec2(p0.x + size.x, p0.y + size.y), spec, style));
   record_plot_texts(spec);
 }
 

@@ -8,7 +8,9 @@
 
 #include "bhadyn/gui/main_window.hpp"
 #include "bhadyn/gui/widgets.hpp"
+#include "bhadyn/io/atomic_file.hpp"
 #include "bhadyn/model/error.hpp"
+#include "bhadyn/render/plot_catalog.hpp"
 #include "bhadyn/render/ticks.hpp"
 
 namespace bhadyn::gui {
@@ -98,6 +100,9 @@ ScriptResult run_script(App& app, FrameDriver& driver, const std::vector<ScriptL
       frames(1);
       try {
         render::write_png(a[0], driver.capture());
+        // The plots' data -> pixel transforms, for image checks (tests/gui/png_check.cpp).
+        io::write_file_atomic(a[0] + ".layout",
+                              render::layout_text(automation().last_frame_plots()));
         log << "    wrote " << a[0] << "\n";
       } catch (const std::exception& e) {
         error = e.what();

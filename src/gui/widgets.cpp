@@ -60,6 +60,8 @@ void Automation::begin_frame() {
   texts_.clear();
   last_tables_.swap(tables_);
   tables_.clear();
+  last_plots_.swap(plots_);
+  plots_.clear();
 }
 
 void Automation::record_table(DrawnTable table) {

@@ -345,7 +345,7 @@ void draw_data(ImDrawList* draw, const PlotSpec& spec, const PlotLayout& L, floa
     stroke(draw, pts, l.color, 1.5f * s, l.dash, s);
   }
   for (std::size_t i = 0; i < spec.series.size(); ++i) {
-    draw_series(draw, spec.series[i], detail::color_of(spec.series[i], static_cast<int>(i)), L, s);
+    draw_series(draw, spec.series[i], drawn_color(spec.series[i], static_cast<int>(i)), L, s);
   }
 }
 

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <functional>
+#include <sstream>
 #include <string>
 
 #include "bhadyn/render/analysis_plots.hpp"
@@ -200,26 +201,43 @@ std::string plot_names() {
   return out;
 }
 
-void draw_panels(ImDrawList* draw, ImVec2 min, ImVec2 max, const std::vector<PlotSpec>& panels,
-                 const PlotStyle& style) {
-  if (panels.empty()) return;
+std::vector<PlotLayout> draw_panels(ImDrawList* draw, ImVec2 min, ImVec2 max,
+                                    const std::vector<PlotSpec>& panels, const PlotStyle& style) {
+  std::vector<PlotLayout> layouts;
+  if (panels.empty()) return layouts;
   const float w = (max.x - min.x) / static_cast<float>(panels.size());
   for (std::size_t i = 0; i < panels.size(); ++i) {
     const float x0 = std::round(min.x + w * static_cast<float>(i));
-    draw_plot(draw, ImVec2(x0, min.y), ImVec2(std::round(x0 + w), max.y), panels[i], style);
+    layouts.push_back(
+        draw_plot(draw, ImVec2(x0, min.y), ImVec2(std::round(x0 + w), max.y), panels[i], style));
   }
+  return layouts;
 }
 
 Image render_panels(const std::vector<PlotSpec>& panels, int width, int height,
-                    const UiOptions& options) {
+                    const UiOptions& options, std::vector<PlotLayout>* layouts) {
   HeadlessRenderer r(width, height, options);
   PlotStyle style;
   style.scale = options.scale;
+  std::vector<PlotLayout> drawn;
   r.frame([&] {
-    draw_panels(ImGui::GetBackgroundDrawList(), ImVec2(0, 0),
-                ImVec2(static_cast<float>(width), static_cast<float>(height)), panels, style);
+    drawn =
+        draw_panels(ImGui::GetBackgroundDrawList(), ImVec2(0, 0),
+                    ImVec2(static_cast<float>(width), static_cast<float>(height)), panels, style);
   });
+  if (layouts != nullptr) *layouts = std::move(drawn);
   return r.capture();
+}
+
+std::string layout_text(const std::vector<PlotLayout>& layouts) {
+  std::ostringstream out;
+  out.precision(17);
+  for (const PlotLayout& L : layouts) {
+    out << "panel " << L.area_min.x << ' ' << L.area_min.y << ' ' << L.area_max.x << ' '
+        << L.area_max.y << ' ' << L.x_min << ' ' << L.x_max << ' ' << L.y_min << ' ' << L.y_max
+        << '\n';
+  }
+  return out.str();
 }
 
 }  // namespace bhadyn::render

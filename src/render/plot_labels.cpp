@@ -31,7 +31,8 @@ std::vector<LegendItem> legend_entries(const Panel& p) {
   for (std::size_t i = 0; i < p.spec.series.size(); ++i) {
     const Series& ser = p.spec.series[i];
     if (!ser.label.empty()) {
-      items.push_back({LegendItem::kSeries, ser.label, color_of(ser, static_cast<int>(i)), &ser});
+      items.push_back(
+          {LegendItem::kSeries, ser.label, drawn_color(ser, static_cast<int>(i)), &ser});
     }
   }
   for (const FillBetween& f : p.spec.fills) {

@@ -34,11 +34,6 @@ struct PanelMetrics {
   float row_h;       // label row height
 };
 
-inline Rgba color_of(const Series& s, int position) {
-  if (s.color) return *s.color;
-  return series_color(s.color_index >= 0 ? s.color_index : position);
-}
-
 // A legend entry: a series, a shaded area, or a label that found no room on the plot.
 struct LegendItem {
   enum Kind { kSeries, kFill, kLine, kDot } kind = kSeries;

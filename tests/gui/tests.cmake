@@ -1,6 +1,9 @@
 # GUI sessions (label gui): the real executable runs UI scripts off-screen (OSMesa) and in a real
-# window under Xvfb; screenshots are checked by content with png_check (size, not blank, the plot
-# series colour, text), never byte for byte. Plus the export command and the link-order probe.
+# window under Xvfb; screenshots are checked by content with png_check, never byte for byte: the
+# size, not blank, text, and geometric checks through the data -> pixel transform of each plot
+# (FILE.png.layout, written by `screenshot` and `render --layout`): a plotted value must appear
+# at its pixel. The expected values and their sources are in docs/validation.md, "PNG tests".
+# Plus the export command and the link-order probe.
 add_executable(png_check ${CMAKE_CURRENT_LIST_DIR}/png_check.cpp)
 target_include_directories(png_check PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(png_check PRIVATE bhadyn::render)
@@ -57,9 +60,17 @@ bhadyn_cli_test(gui.no_display 1 EXE env
                 OUTPUT "no display.*--headless --script" LABELS gui)
 bhadyn_cli_test(gui.headless.failing_line 1 ARGS gui --headless --script ${gui_out}/failing_headless.txt
                 OUTPUT "line 4: click \"There is no such button\": no widget" LABELS gui)
+# The small case in ft and in: the well builds 0 -> 30 deg over 3000-4000 ft MD at azimuth 120
+# deg, then holds to 10000 ft (minimum curvature by hand: R = 1909.86 ft; end of build VS 255.89,
+# TVD 3954.93 ft; 7000 ft MD: VS 1755.89, TVD 6553.01, east 1520.64, north -877.94 ft; bit VS 3255.89,
+# TVD 9151.08 ft). The BHA:
+# bit 8.5 in over 0-1 ft, motor 6.75 in over 1-26 ft with an 8.375 in blade at 3.5 ft, MWD 6.75 in
+# over 26-56 ft, collar 6.5 in over 56-146 ft.
+set(small_checks_well "at:0:0:0:0 at:0:0:0:3000 at:0:0:255.89:3954.93 at:0:0:3255.89:9151.08 at:0:0:1755.89:6553.01 at:1:0:1520.64:-877.94 not-at:0:0:1755.89:6300")
+set(small_checks_bha "at:0:0:0.5:8.5 at:0:0:13.5:6.75 at:0:0:41:6.75 at:0:0:101:6.5 at:0:3:3.5:8.375 not-at:0:0:101:6.75 xtick:0:100")
 foreach(plot well bha)
   add_test(NAME gui.render.${plot} COMMAND bash -c
-           "${bhadyn_exe} render ${plot} ${gui_case} -o ${gui_out}/render_${plot}.png --size 1000x500 && ${png_check_exe} ${gui_out}/render_${plot}.png 1000 500")
+           "rm -f ${gui_out}/render_${plot}.png.layout && ${bhadyn_exe} render ${plot} ${gui_case} -o ${gui_out}/render_${plot}.png --size 1000x500 --layout ${gui_out}/render_${plot}.png.layout && ${png_check_exe} ${gui_out}/render_${plot}.png 1000 500 ${small_checks_${plot}}")
 endforeach()
 bhadyn_cli_test(gui.render.unknown_plot 2 ARGS render no-such-plot ${gui_case} -o ${gui_out}/x.png
                 OUTPUT "unknown plot 'no-such-plot': one of bha, well, mode-shapes, critical-speeds"
@@ -86,7 +97,8 @@ foreach(mode headless window)
 endforeach()
 set(table_check_exe $<TARGET_FILE:table_check>)
 set(cs_json ${gui_out}/critical_speeds_cli.json)
-set(cs_png_checks "series:0:300 series:1:30 band:2000")
+# The critical-speed chart (the first plot of the result) as in gui.render.example.critical-speeds.
+set(cs_png_checks "at:0:0:25.23:0.4206 at:0:0:88.56:1.476 at:0:0:268.4:4.473 at:0:2:237.4:11.87 xband:0:75.28:101.8 xtick:0:100")
 add_test(NAME gui.headless.critical_speeds COMMAND bash -c
          "rm -f ${gui_out}/critical_speeds_headless.png ${gui_out}/critical_speeds_headless.tsv && ${bhadyn_exe} critical-speeds ${example_case} --json ${cs_json} > /dev/null && ${bhadyn_exe} gui --headless --size 1280x800 --script ${gui_out}/critical_speeds_headless.txt && ${table_check_exe} ${gui_out}/critical_speeds_headless.tsv ${cs_json} && ${png_check_exe} ${gui_out}/critical_speeds_headless.png 1280 800 ${cs_png_checks}")
 add_test(NAME gui.window.xvfb_critical_speeds COMMAND bash -c
@@ -107,28 +119,35 @@ string(REPLACE "@OUT@" "${gui_out}/forced_response_headless.png" text "${text}")
 string(REPLACE "@TABLE@" "${gui_out}/forced_response_headless.tsv" text "${text}")
 file(WRITE ${gui_out}/forced_response_headless.txt "${text}")
 set(forced_json ${gui_out}/forced_cli.json)
+# The resonance curve (first plot) at the values of gui.render.example.resonance-curve, the
+# profile moved to 150 rpm through 15148 ft.lbf at 47.125 ft.
+set(forced_png_checks "at:0:0:20:34872 at:0:0:100:34752 not-at:0:0:100:40000 at:1:0:47.125:15148")
 set(forced_table_check_exe $<TARGET_FILE:forced_table_check>)
 add_test(NAME gui.headless.forced_response COMMAND bash -c
-         "rm -f ${gui_out}/forced_response_headless.png ${gui_out}/forced_response_headless.tsv && ${bhadyn_exe} forced ${forced_case} --no-profiles --json ${forced_json} > /dev/null && ${bhadyn_exe} gui --headless --size 1280x800 --script ${gui_out}/forced_response_headless.txt && ${forced_table_check_exe} ${gui_out}/forced_response_headless.tsv ${forced_json} && ${png_check_exe} ${gui_out}/forced_response_headless.png 1280 800 series:0:600 series:2:50")
+         "rm -f ${gui_out}/forced_response_headless.png ${gui_out}/forced_response_headless.tsv && ${bhadyn_exe} forced ${forced_case} --no-profiles --json ${forced_json} > /dev/null && ${bhadyn_exe} gui --headless --size 1280x800 --script ${gui_out}/forced_response_headless.txt && ${forced_table_check_exe} ${gui_out}/forced_response_headless.tsv ${forced_json} && ${png_check_exe} ${gui_out}/forced_response_headless.png 1280 800 ${forced_png_checks}")
 set_tests_properties(gui.headless.forced_response PROPERTIES LABELS gui
                      ENVIRONMENT ${example_env} TIMEOUT 600)
 
-# Every plot of the catalogue exported from the main example, checked by content: the colours
-# its series must show (lateral blue; NATFREQ axial vermillion and torsional green; bands).
-set(checks_mode-shapes "series:0:300 series:1:300")
-set(checks_critical-speeds "series:0:300 band:5000")
-set(checks_lateral-map "series:0:300 series:1:300 series:2:300")
-set(checks_natfreq "series:1:300 series:2:300 band:5000")
-set(checks_buckling "series:0:300 series:3:100 series:4:300")
-set(checks_snaking "series:0:100 series:1:100")
-set(checks_well "series:0:300")
-set(checks_bha "series:0:300 series:3:20")
-set(checks_bending-moment "series:0:300 series:1:100")
-set(checks_statics-modes "series:0:300")
+# Every plot of the catalogue exported from the main example, checked geometrically: values of
+# the example's results as the CLI prints them (`critical-speeds`, `natfreq`, `buckling`,
+# `snaking`, `statics`, `modal` on examples/rotary-pendulum-12in.json; docs/validation.md, "PNG
+# tests") must appear at their pixels in their series' colours, bands between their edges,
+# ticks at their axis values. COLOR is the palette index: lateral 0 (blue), axial 1 (vermillion),
+# torsional 2 (green); a shift of about 1 % of an axis moves a value off its pixel.
+set(checks_mode-shapes "at:0:0:195.836:0.5893 at:0:1:51.516:0.6077 at:0:2:153.518:0.6151 at:0:3:151.890:0.6042 at:0:1:69.70:0:6 at:0:2:107.7:0:6 at:0:3:107.7:0:6 at:0:0:215.4:0:6 xtick:0:100")
+set(checks_critical-speeds "at:0:0:25.23:0.4206 at:0:0:55.32:0.9221 at:0:0:88.56:1.476 at:0:0:176.0:2.934 at:0:0:203.1:3.385 at:0:0:268.4:4.473 at:0:2:237.4:11.87 at:0:0:88.56:0.738 not-at:0:0:92:1.476 xband:0:21.45:29.02 xband:0:47.03:63.62 xband:0:75.28:101.8 xband:0:149.6:308.6 xtick:0:0 xtick:0:100 xtick:0:300 ytick:0:0 ytick:0:10")
+set(checks_lateral-map "at:0:0:30:25.23 at:0:1:30:55.32 at:0:2:30:88.56 not-at:0:0:30:28 xtick:0:0 xtick:0:50 ytick:0:0 ytick:0:100")
+set(checks_natfreq "at:0:1:5.94:4.2322 at:0:1:2.94:1.7781 at:0:2:6.06:2.9701 at:0:2:1.06:0.17975 at:1:1:253.93:4.2322 at:1:1:204.47:3.4078 at:1:2:178.20:2.9701 at:1:2:143.18:2.3863 xtick:1:0 xtick:1:100")
+set(checks_buckling "at:0:0:0:30.00 at:0:0:390.2:-20.29 at:0:0:853.7:-47.95 at:1:4:0:0 at:1:4:69.70:0 at:1:4:107.7:0 xtick:0:0 xtick:0:4000")
+set(checks_snaking "at:0:1:16.47:8.087 at:0:1:19.77:7.477 at:0:1:21.42:7.105 xtick:0:0 xtick:0:50")
+set(checks_well "at:0:0:0:0 at:1:0:0:0 xtick:0:0")
+set(checks_bha "at:0:0:0.6:12.25 at:0:0:35:8 at:0:0:250:8 at:0:0:700:5")
+set(checks_bending-moment "at:0:0:107.7:3099.4 at:0:0:300.46:144.98 at:1:1:107.7:0.1726 at:1:1:69.70:0.003734 at:2:0:300.46:2.1251 at:2:0:700.11:2.8753")
+set(checks_statics-modes "at:0:0:416.200:0.6009 at:0:1:767.102:0.5999 at:1:0:10.486:0.17477 at:1:0:13.422:0.22370 at:1:0:15.972:0.26619 at:1:1:17.726:0.88632 xtick:1:0 xtick:1:100")
 foreach(plot mode-shapes critical-speeds lateral-map natfreq buckling snaking well bha bending-moment
         statics-modes)
   add_test(NAME gui.render.example.${plot} COMMAND bash -c
-           "${bhadyn_exe} render ${plot} ${example_case} -o ${gui_out}/example_${plot}.png --size 1100x480 && ${png_check_exe} ${gui_out}/example_${plot}.png 1100 480 ${checks_${plot}}")
+           "rm -f ${gui_out}/example_${plot}.png.layout && ${bhadyn_exe} render ${plot} ${example_case} -o ${gui_out}/example_${plot}.png --size 1100x480 --layout ${gui_out}/example_${plot}.png.layout && ${png_check_exe} ${gui_out}/example_${plot}.png 1100 480 ${checks_${plot}}")
   set_tests_properties(gui.render.example.${plot} PROPERTIES LABELS gui ENVIRONMENT ${example_env}
                        TIMEOUT 600)
 endforeach()
@@ -136,13 +155,18 @@ endforeach()
 # resonance curve (blue) with the operating line (green), the profile along the BHA at a chosen
 # rpm, the rpm x WOB map (cells of the colour scale; about a minute: 21 WOB x 161 rpm).
 set(motor_case ${PROJECT_SOURCE_DIR}/examples/motor-6.75in-near-vertical.json)
-set(checks_resonance-curve "series:0:300 series:2:25")
-set(checks_dynamic-bending-moment "series:0:300")
+# Values of `bhadyn forced` on the motor example (resonance table, ft.lbf): 34872 at 20 rpm, 69588
+# at 63, 34752 at 100, 28303 at 150 (at 19.00 ft from the bit, under the annotation dot: 6 px),
+# 44935 at 170 rpm; operating 50 rpm. The 150 rpm profile (`forced --rpm 150:150:1 --json`): 15148
+# ft.lbf at 47.125 ft, 2672 at 124.605 ft, 1026 at 302.473 ft (its maximum 28303 at 19 ft is drawn
+# as a dot above the nodal curve, so it is not a point of the curve).
+set(checks_resonance-curve "at:0:0:20:34872 at:0:0:100:34752 at:0:0:150:28303 at:0:0:63:69588 at:0:0:170:44935 not-at:0:0:100:40000 xline:0:2:50 xtick:0:100")
+set(checks_dynamic-bending-moment "at:0:0:47.125:15148 at:0:0:124.605:2672 at:0:0:302.473:1026 not-at:0:0:124.605:4500 xtick:0:200")
 set(args_dynamic-bending-moment "--rpm 150")
 set(checks_forced-map "heat:20000")
 foreach(plot resonance-curve dynamic-bending-moment forced-map)
   add_test(NAME gui.render.example.${plot} COMMAND bash -c
-           "${bhadyn_exe} render ${plot} ${motor_case} -o ${gui_out}/example_${plot}.png --size 1100x480 ${args_${plot}} && ${png_check_exe} ${gui_out}/example_${plot}.png 1100 480 ${checks_${plot}}")
+           "rm -f ${gui_out}/example_${plot}.png.layout && ${bhadyn_exe} render ${plot} ${motor_case} -o ${gui_out}/example_${plot}.png --size 1100x480 ${args_${plot}} --layout ${gui_out}/example_${plot}.png.layout && ${png_check_exe} ${gui_out}/example_${plot}.png 1100 480 ${checks_${plot}}")
   set_tests_properties(gui.render.example.${plot} PROPERTIES LABELS gui ENVIRONMENT ${example_env}
                        TIMEOUT 600)
 endforeach()

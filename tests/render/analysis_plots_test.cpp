@@ -174,11 +174,74 @@ TEST(AnalysisPlots, CriticalSpeedChartMatchesTheResult) {
       peak = std::max(peak, std::abs(v));
     EXPECT_NEAR(peak, 1.0, 1e-9) << ser.label;  // normalised as the modal result
   }
-  // Drawn: stems (blue) and bands (translucent orange) on the image.
-  const Image img = render_panels({spec}, 900, 420);
-  EXPECT_GT(ts::count_color(img, series_color(0), 20, ts::whole(img)), 100);
-  EXPECT_GT(ts::count_color(img, ts::over_white(kBandColor), 3, ts::whole(img)), 500);
+  // Drawn where the result maps (docs/validation.md, "PNG tests"): each critical speed a stem
+  // in its kind's colour from the axis to (rpm, frequency), each avoid band between its rpm
+  // edges, the operating line at 80 rpm, rpm ticks at 0 and 100.
+  std::vector<PlotLayout> layouts;
+  const Image img = render_panels({spec}, 900, 420, {}, &layouts);
+  ASSERT_EQ(layouts.size(), 1u);
+  const ts::PlotFrame f = ts::frame_of(layouts[0]);
+  for (const basic::CriticalSpeed& c : r.critical_speeds) {
+    if (c.rpm > f.x_max) continue;
+    // Lateral blue, axial vermillion, torsional green (palette 0, 1, 2).
+    const Rgba want = series_color(c.kind == basic::ModeKind::kLateral ? 0
+                                   : c.kind == basic::ModeKind::kAxial ? 1
+                                                                       : 2);
+    EXPECT_TRUE(ts::plotted_at(img, f, want, c.rpm, c.frequency_hz)) << c.rpm << " rpm";
+    EXPECT_TRUE(ts::plotted_at(img, f, want, c.rpm, 0.5 * c.frequency_hz)) << c.rpm << " rpm";
+  }
+  for (const auto& [lo, hi] : r.avoid_bands_rpm) {
+    if (lo > f.x_max) continue;
+    EXPECT_EQ(ts::band_check(img, f, ts::over_white(kBandColor), lo, std::min(hi, f.x_max)), "")
+        << lo << ".." << hi << " rpm";
+  }
+  EXPECT_GT(ts::column_share(img, f, spec.lines[0].color, 20, f.px(80.0)), 0.35);
+  EXPECT_TRUE(ts::x_tick_at(img, f, 0.0));
+  EXPECT_TRUE(ts::x_tick_at(img, f, 100.0));
+  EXPECT_TRUE(ts::y_tick_at(img, f, 0.0));
   expect_no_overlaps(layout_of(spec, 900, 420));
+
+  // The lateral mode shapes: each curve through the result's deflection at the node where it is
+  // nearest +0.6 (the peaks at +-1 lie on the frame), and through zero at every
+  // support of the model (pinned stabilizers), where the curves cross: within 6 px there.
+  std::vector<PlotLayout> shape_layouts;
+  const Image shape_img = render_panels({shapes}, 1100, 480, {}, &shape_layouts);
+  const ts::PlotFrame g = ts::frame_of(shape_layouts[0]);
+  int checked = 0;
+  for (std::size_t i = 0; i < shapes.series.size() && i < 3; ++i) {
+    const Series& ser = shapes.series[i];
+    const Rgba want = drawn_color(ser, static_cast<int>(i));
+    // "Mode N lateral" or "Modes N+M lateral": the result's mode N.
+    const int index = std::atoi(ser.label.substr(ser.label.find(' ') + 1).c_str());
+    ASSERT_GE(index, 1) << ser.label;
+    const basic::ModeShape& shape = r.modal.modes[index - 1].shape;
+    const auto largest = [](const std::vector<double>& v) {
+      std::size_t k = 0;
+      for (std::size_t j = 0; j < v.size(); ++j)
+        if (std::abs(v[j]) > std::abs(v[k])) k = j;
+      return k;
+    };
+    const std::size_t k1 = largest(shape.u1), k2 = largest(shape.u2);
+    const std::vector<double>& u =
+        std::abs(shape.u1[k1]) >= std::abs(shape.u2[k2]) ? shape.u1 : shape.u2;
+    // In the upper half (the legend may take a lower corner).
+    std::size_t at = 0;
+    for (std::size_t j = 0; j < u.size(); ++j)
+      if (u[j] > 0.0 && std::abs(u[j] - 0.6) < std::abs(u[at] - 0.6)) at = j;
+    EXPECT_TRUE(
+        ts::plotted_at(shape_img, g, want, shape.distance_from_bit[at] / units::kFoot, u[at]))
+        << ser.label;
+    // The zeros for the curve drawn last (the others pass under it at the supports).
+    if (i + 1 != std::min<std::size_t>(shapes.series.size(), 3)) continue;
+    for (double support : r.modal.support_positions) {
+      // The bit and the model top lie on the frame.
+      if (support <= 0.0 || support / units::kFoot >= g.x_max - 1.0) continue;
+      EXPECT_TRUE(ts::plotted_at(shape_img, g, want, support / units::kFoot, 0.0, 6))
+          << ser.label << " at the support " << support << " m";
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 0);
 }
 
 TEST(AnalysisPlots, BucklingScreenForceIsWobMinusWeightBelow) {

@@ -234,10 +234,29 @@ TEST_F(ForcedPlots, ResonanceCurveIsTheSweepWithCriticalSpeedsAndThreshold) {
   EXPECT_EQ(vertical, crit);
   EXPECT_EQ(operating, 1);
   EXPECT_EQ(threshold, 1);
-  Image img = render_panels({of}, 1100, 480);
-  EXPECT_GT(ts::count_color(img, series_color(0), 20, ts::whole(img)), 300);
-  EXPECT_GT(ts::count_color(img, series_color(1), 20, ts::whole(img)), 100);  // threshold
-  EXPECT_GT(ts::distinct_colors(img), 20);
+  // Drawn where the result maps (docs/validation.md, "PNG tests"): the curve through every
+  // sweep point, the threshold line at 60000 N.m (in ft.lbf), the operating line at 50 rpm and
+  // a dotted line at each critical speed.
+  std::vector<PlotLayout> layouts;
+  Image img = render_panels({of}, 1100, 480, {}, &layouts);
+  const ts::PlotFrame f = ts::frame_of(layouts[0]);
+  // (The last point lies on the frame's right edge.)
+  for (const pro::ForcedPoint& p : r.points) {
+    if (!p.ok() || p.string_speed / units::kRpm > f.x_max - 1.0) continue;
+    EXPECT_TRUE(ts::plotted_at(img, f, series_color(0), p.string_speed / units::kRpm,
+                               p.max_bending_moment / units::kFootPoundForce))
+        << p.string_speed / units::kRpm << " rpm";
+  }
+  const double threshold_ftlbf = 60000.0 / units::kFootPoundForce;
+  for (double rpm : {45.0, 110.0, 175.0})
+    EXPECT_TRUE(ts::plotted_at(img, f, series_color(1), rpm, threshold_ftlbf, 2)) << rpm;
+  EXPECT_GT(ts::column_share(img, f, series_color(2), 20, f.px(50.0)), 0.35);
+  for (const pro::CriticalSpeed& c : r.critical_speeds) {
+    if (c.multiple == 1 && c.kind == pro::ModeKind::kLateral && c.rpm >= 40.0 && c.rpm <= 180.0) {
+      EXPECT_GT(ts::column_share(img, f, series_color(4), 20, f.px(c.rpm)), 0.2) << c.rpm;
+    }
+  }
+  EXPECT_TRUE(ts::x_tick_at(img, f, 100.0));
 }
 
 TEST_F(ForcedPlots, DynamicMomentAlongTheBhaAtOnePoint) {
@@ -262,10 +281,29 @@ TEST_F(ForcedPlots, DynamicMomentAlongTheBhaAtOnePoint) {
   EXPECT_LE(r.points[k].max_bending_moment, max_curve * (1.0 + 1e-12));
   ASSERT_EQ(p[1].lines.size(), 1u);
   EXPECT_NEAR(p[1].lines[0].value, 100.0, 1e-9);  // endurance limit [MPa]
-  Image img = render_panels(p, 1100, 480);
-  EXPECT_EQ(img.height, 480);
-  EXPECT_GT(ts::count_color(img, series_color(0), 20, ts::whole(img)), 300);
-  EXPECT_GT(ts::distinct_colors(img), 20);
+  // Both panels drawn where the result maps: the moment and stress profiles through two nodes,
+  // the endurance line at 100 MPa.
+  std::vector<PlotLayout> layouts;
+  Image img = render_panels(p, 1100, 480, {}, &layouts);
+  ASSERT_EQ(layouts.size(), 2u);
+  const std::vector<pro::ForcedNode>& nodes = r.points[k].nodes;
+  // Interior nodes (the bit node lies on the frame's left edge; the maximum carries a dot).
+  for (std::size_t i : {nodes.size() / 4, nodes.size() / 2}) {
+    const double x = nodes[i].distance_from_bit;  // [m], the SI plot
+    EXPECT_TRUE(ts::plotted_at(img, ts::frame_of(layouts[0]), series_color(0), x,
+                               nodes[i].bending_moment_amplitude))
+        << "node " << i;
+    EXPECT_TRUE(ts::plotted_at(img, ts::frame_of(layouts[1]), series_color(0), x,
+                               nodes[i].bending_stress_amplitude / units::kMegapascal))
+        << "node " << i;
+  }
+  const ts::PlotFrame s1 = ts::frame_of(layouts[1]);
+  int on_line = 0;  // a dashed line: most of five points along it
+  for (int i = 1; i <= 5; ++i) {
+    const double x = s1.x_min + (s1.x_max - s1.x_min) * i / 6.0;
+    on_line += ts::plotted_at(img, s1, p[1].lines[0].color, x, 100.0, 2) ? 1 : 0;
+  }
+  EXPECT_GE(on_line, 3);
 }
 
 TEST_F(ForcedPlots, MapCellsAreTheMapResult) {
@@ -290,12 +328,26 @@ TEST_F(ForcedPlots, MapCellsAreTheMapResult) {
     }
   }
   EXPECT_NEAR(*h.threshold, 60000.0, 1e-9);
-  Image img = render_panels({spec}, 1100, 480);
-  long heat = 0;
-  for (int k = 0; k <= 8; ++k)
-    heat += ts::count_color(img, color_scale(k / 8.0), 12, ts::whole(img));
-  EXPECT_GT(heat, 20000);
-  EXPECT_GT(ts::distinct_colors(img), 20);
+  // Each cell drawn at its (rpm, WOB) in a colour that orders as its value: the cell of the
+  // largest value brightest (viridis lightness rises with the value, ColorScale above).
+  std::vector<PlotLayout> layouts;
+  Image img = render_panels({spec}, 1100, 480, {}, &layouts);
+  const ts::PlotFrame f = ts::frame_of(layouts[0]);
+  double lo_value = 1e300, hi_value = -1e300;
+  double lo_light = 0.0, hi_light = 0.0;
+  for (int r = 0; r < 2; ++r) {
+    for (int c = 0; c < 5; ++c) {
+      const double v = m.rows[r].max_bending_moment[c];
+      if (!std::isfinite(v)) continue;
+      const std::uint8_t* px = img.pixel(static_cast<int>(f.px(m.string_speed[c] / units::kRpm)),
+                                         static_cast<int>(f.py(m.rows[r].value / 1000.0)));
+      const double light = 0.3 * px[0] + 0.59 * px[1] + 0.11 * px[2];
+      if (v < lo_value) lo_value = v, lo_light = light;
+      if (v > hi_value) hi_value = v, hi_light = light;
+    }
+  }
+  ASSERT_LT(lo_value, hi_value);
+  EXPECT_GT(hi_light, lo_light + 50.0);
 }
 
 TEST(PlotCatalog, ForcedPlotsAreCatalogued) {

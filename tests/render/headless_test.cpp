@@ -2,8 +2,10 @@
 // colours inside the plot area, text present), never byte for byte.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 
+#include "bhadyn/model/trajectory.hpp"
 #include "bhadyn/render/headless.hpp"
 #include "bhadyn/render/plot_catalog.hpp"
 #include "bhadyn/render/result_plots.hpp"
@@ -53,13 +55,25 @@ TEST(Headless, BhaPlotShowsSeriesSchematicAndText) {
   const model::Study s = ts::motor_bha_study();
   const std::vector<PlotSpec> panels =
       draw_results(*find_plot("bha"), s, {}, units::UnitSystem::kOilfield);
-  const Image img = render_panels(panels, 900, 500);
+  std::vector<PlotLayout> layouts;
+  const Image img = render_panels(panels, 900, 500, {}, &layouts);
   ASSERT_EQ(img.width, 900);
   ASSERT_EQ(img.height, 500);
   EXPECT_GT(ts::distinct_colors(img), 20);
-  // The body-OD line in palette blue and the blade markers in orange.
-  EXPECT_GT(count_color(img, series_color(0), 20, ts::whole(img)), 300);
-  EXPECT_GT(count_color(img, series_color(3), 20, ts::whole(img)), 50);
+  // Where the study's geometry maps (docs/validation.md, "PNG tests"): the body-OD line (blue)
+  // at each component's OD over its middle, the blade markers (orange) at each blade's middle
+  // and OD, x in ft from the bit, y in in.
+  const ts::PlotFrame f = ts::frame_of(layouts[0]);
+  double bottom = 0.0;
+  for (const model::Component& c : s.bha.components) {
+    const double mid = (bottom + 0.5 * c.length) / units::kFoot;
+    EXPECT_TRUE(ts::plotted_at(img, f, series_color(0), mid, c.od / units::kInch)) << mid << " ft";
+    for (const model::Blade& b : c.blades) {
+      const double at = (bottom + b.position) / units::kFoot;
+      EXPECT_TRUE(ts::plotted_at(img, f, series_color(3), at, b.od / units::kInch, 4)) << at;
+    }
+    bottom += c.length;
+  }
   // Motor (light blue) and MWD (light green) fills in the schematic strip, in the lower part.
   const Region lower{0, img.height / 2, img.width, img.height};
   EXPECT_GT(count_color(img, {170, 205, 230, 255}, 6, lower), 100);
@@ -73,11 +87,28 @@ TEST(Headless, BhaPlotShowsSeriesSchematicAndText) {
 
 TEST(Headless, WellPlotTwoPanels) {
   const model::Study s = ts::motor_bha_study();
-  const Image img = render_panels(
-      draw_results(*find_plot("well"), s, {}, units::UnitSystem::kOilfield), 1000, 450);
-  // The well path is drawn in both halves.
-  EXPECT_GT(count_color(img, series_color(0), 20, {0, 0, 500, 450}), 200);
-  EXPECT_GT(count_color(img, series_color(0), 20, {500, 0, 1000, 450}), 200);
+  std::vector<PlotLayout> layouts;
+  const Image img =
+      render_panels(draw_results(*find_plot("well"), s, {}, units::UnitSystem::kOilfield), 1000,
+                    450, {}, &layouts);
+  ASSERT_EQ(layouts.size(), 2u);
+  // The well path drawn where the survey maps (minimum curvature, model::Trajectory): at the
+  // surface and at 30 % of the last station's MD in the vertical section (VS, TVD) and in the
+  // plan view (east, north); the path's end lies on the frame, the casing-shoe label further down.
+  const model::Trajectory t(s.wellbore.survey);
+  const double md = 0.3 * s.wellbore.survey.back().md;
+  const model::TrajectoryPoint bit = t.at(md);
+  const double north = bit.position.x(), east = bit.position.y(), tvd = bit.position.z();
+  // The section azimuth points at the last station.
+  const model::TrajectoryPoint end = t.at(s.wellbore.survey.back().md);
+  const double az = std::atan2(end.position.y(), end.position.x());
+  const double vs = north * std::cos(az) + east * std::sin(az);
+  const ts::PlotFrame section = ts::frame_of(layouts[0]);
+  const ts::PlotFrame plan = ts::frame_of(layouts[1]);
+  EXPECT_TRUE(ts::plotted_at(img, section, series_color(0), 0.0, 0.0));
+  EXPECT_TRUE(ts::plotted_at(img, section, series_color(0), vs / units::kFoot, tvd / units::kFoot));
+  EXPECT_TRUE(
+      ts::plotted_at(img, plan, series_color(0), east / units::kFoot, north / units::kFoot));
   write_png("render_test_well.png", img);
 }
 
@@ -96,9 +127,14 @@ TEST(Headless, ResultBuildersRender) {
                                                     speed("M1", 1.6, 6)};
   const PlotSpec spec =
       critical_speed_plot(speeds, s.ranges.rotary_speed, s.operating.rotary_speed, 0.15);
-  const Image img = render_panels({spec}, 800, 450);
-  EXPECT_GT(count_color(img, ts::over_white(kBandColor), 3, ts::whole(img)), 0);
-  EXPECT_GT(count_color(img, series_color(0), 20, ts::whole(img)), 50);
+  std::vector<PlotLayout> layouts;
+  const Image img = render_panels({spec}, 800, 450, {}, &layouts);
+  const ts::PlotFrame f = ts::frame_of(layouts[0]);
+  // 1.6 Hz at 1x: a stem to (96 rpm, 1.6 Hz) in a band 81.6..110.4 rpm; 3.1 Hz at 186 rpm.
+  EXPECT_TRUE(ts::plotted_at(img, f, series_color(0), 96.0, 1.6));
+  EXPECT_TRUE(ts::plotted_at(img, f, series_color(0), 96.0, 0.8));
+  EXPECT_FALSE(ts::plotted_at(img, f, series_color(0), 100.0, 1.6));
+  EXPECT_EQ(ts::band_check(img, f, ts::over_white(kBandColor), 81.6, 110.4), "");
   write_png("render_test_critical.png", img);
 }
 

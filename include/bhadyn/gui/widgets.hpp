@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "bhadyn/model/units.hpp"
+#include "bhadyn/render/plot.hpp"
 
 namespace bhadyn::gui {
 
@@ -48,6 +49,10 @@ class Automation {
   };
   void record_table(DrawnTable table);
   const std::vector<DrawnTable>& last_frame_tables() const { return last_tables_; }
+  // Plots drawn in the last frame (plot_view), in drawing order: their data -> pixel transforms,
+  // written next to a script's screenshot for image checks.
+  void record_plot(const render::PlotLayout& layout) { plots_.push_back(layout); }
+  const std::vector<render::PlotLayout>& last_frame_plots() const { return last_plots_; }
 
   // Widget side (used by the wrappers below).
   bool take_click(std::string_view label, bool enabled);
@@ -67,6 +72,8 @@ class Automation {
   std::vector<std::string> last_texts_;
   std::vector<DrawnTable> tables_;
   std::vector<DrawnTable> last_tables_;
+  std::vector<render::PlotLayout> plots_;
+  std::vector<render::PlotLayout> last_plots_;
 };
 
 // The process-wide automation state (one GUI per process, like ImGui's current context).

@@ -48,6 +48,13 @@ struct Series {
   float marker_size = 4.0f;  // [px] radius at scale 1
 };
 
+// The colour a series is drawn in: its explicit colour, else its palette index, else the palette
+// colour of its position in PlotSpec::series.
+inline Rgba drawn_color(const Series& s, int position) {
+  if (s.color) return *s.color;
+  return series_color(s.color_index >= 0 ? s.color_index : position);
+}
+
 enum class PlotAxisId { kX, kY };
 
 // A shaded range of x (vertical strip) or of y (horizontal strip), e.g. a critical-speed band.

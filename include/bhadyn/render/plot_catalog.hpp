@@ -57,12 +57,20 @@ const std::vector<PlotEntry>& plot_catalog();
 const PlotEntry* find_plot(std::string_view name);
 std::string plot_names();  // "bha, well, ..." for messages
 
-// Draws panels side by side into [min, max].
-void draw_panels(ImDrawList* draw, ImVec2 min, ImVec2 max, const std::vector<PlotSpec>& panels,
-                 const PlotStyle& style = {});
+// Draws panels side by side into [min, max]; returns each panel's layout.
+std::vector<PlotLayout> draw_panels(ImDrawList* draw, ImVec2 min, ImVec2 max,
+                                    const std::vector<PlotSpec>& panels,
+                                    const PlotStyle& style = {});
 
-// Renders panels off-screen (HeadlessRenderer) into an image of the given size.
+// Renders panels off-screen (HeadlessRenderer) into an image of the given size; the panels'
+// layouts (data -> pixel transforms) go to `layouts` when given.
 Image render_panels(const std::vector<PlotSpec>& panels, int width, int height,
-                    const UiOptions& options = {});
+                    const UiOptions& options = {}, std::vector<PlotLayout>* layouts = nullptr);
+
+// The panels' data -> pixel transforms as text, one line a panel:
+//   panel AREA_X0 AREA_Y0 AREA_X1 AREA_Y1 X_MIN X_MAX Y_MIN Y_MAX
+// (pixels, top row 0; the visible data range in display units, min > max on a reversed axis),
+// for image checks that look for a plotted value at its pixel (tests/gui/png_check.cpp).
+std::string layout_text(const std::vector<PlotLayout>& layouts);
 
 }  // namespace bhadyn::render
