@@ -190,13 +190,20 @@ std::vector<Excitation> bit_excitations(const model::Study& study) {
   return out;
 }
 
-std::vector<CriticalSpeed> critical_speeds(const RodModesResult& modes, const std::string& kind,
+std::vector<CriticalSpeed> critical_speeds(const RodModesResult& modes, model::ModeKind kind,
                                            const std::vector<Excitation>& excitations) {
   std::vector<CriticalSpeed> out;
   for (const RodMode& m : modes.modes) {
     for (const Excitation& e : excitations) {
-      out.push_back(
-          {m.angular_frequency / e.multiple, kind, e.multiple, e.label, m.number, m.frequency});
+      CriticalSpeed c;
+      c.rpm = m.angular_frequency / e.multiple / units::kRpm;
+      c.mode = m.number;
+      c.kind = kind;
+      c.frequency_hz = m.frequency;
+      c.excitation = model::Excitation::kBitPass;
+      c.multiple = e.multiple;
+      c.label = e.label;
+      out.push_back(c);
     }
   }
   return out;
@@ -222,12 +229,13 @@ NatfreqResult natfreq(const model::Study& study, const NatfreqOptions& options) 
   out.axial = solve_rod_modes(out.axial_model, solver);
   out.torsional = solve_rod_modes(out.torsional_model, solver);
   out.excitations = bit_excitations(study);
-  out.critical_speeds = critical_speeds(out.axial, "axial", out.excitations);
-  for (const CriticalSpeed& c : critical_speeds(out.torsional, "torsional", out.excitations)) {
+  out.critical_speeds = critical_speeds(out.axial, model::ModeKind::kAxial, out.excitations);
+  for (const CriticalSpeed& c :
+       critical_speeds(out.torsional, model::ModeKind::kTorsional, out.excitations)) {
     out.critical_speeds.push_back(c);
   }
   std::stable_sort(out.critical_speeds.begin(), out.critical_speeds.end(),
-                   [](const auto& a, const auto& b) { return a.rotary_speed < b.rotary_speed; });
+                   [](const auto& a, const auto& b) { return a.rpm < b.rpm; });
   out.mud_model = study.fluid.density > 0.0 && options.internal_mud_axial
                       ? "internal mud moves with the pipe axially (added to the axial inertia); "
                         "no mud inertia in torsion; no added mass or damping from the annulus"

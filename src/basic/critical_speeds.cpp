@@ -11,18 +11,6 @@
 
 namespace bhadyn::basic {
 
-const char* excitation_name(Excitation e) {
-  switch (e) {
-    case Excitation::kStringOnce:
-      return "1x";
-    case Excitation::kBitPass:
-      return "bit";
-    case Excitation::kMotorNutation:
-      return "motor";
-  }
-  return "?";
-}
-
 const char* operating_verdict_name(OperatingVerdict v) {
   switch (v) {
     case OperatingVerdict::kClear:

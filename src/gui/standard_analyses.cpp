@@ -45,7 +45,7 @@ AnalysisOutput run_critical_speeds(const model::Study& study, UnitSystem u, Prog
   out.full_report = report::critical_speeds_text(r, u);
   std::string summary = "Critical speeds: " + std::to_string(r.critical_speeds.size()) + " found";
   if (!r.critical_speeds.empty()) {
-    const basic::CriticalSpeed& c = r.critical_speeds.front();
+    const model::CriticalSpeed& c = r.critical_speeds.front();
     summary += ", first " + num(c.rpm) + " rpm (mode " + std::to_string(c.mode) + " " +
                basic::mode_kind_name(c.kind) + ", " + basic::excitation_name(c.excitation) + ")";
   }

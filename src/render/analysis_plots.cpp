@@ -223,7 +223,7 @@ PlotSpec axial_torsional_shapes_plot(const model::Study& study, const basic::Mod
 
 PlotSpec critical_speed_chart(const basic::CriticalSpeedResult& r) {
   std::vector<Stem> stems;
-  for (const basic::CriticalSpeed& c : r.critical_speeds) {
+  for (const model::CriticalSpeed& c : r.critical_speeds) {
     std::string excitation = basic::excitation_name(c.excitation);
     if (c.excitation == basic::Excitation::kBitPass) {
       excitation += " (" + std::to_string(c.multiple) + "x)";
@@ -348,9 +348,9 @@ PlotSpec natfreq_critical_speed_plot(const model::Study& study, const analytic::
   const double range_top = std::max(study.ranges.rotary_speed.to / units::kRpm, op);
   const double rpm_max = std::max(300.0, 1.5 * range_top);
   bool in_band = false;
-  for (const analytic::CriticalSpeed& c : r.critical_speeds) {
-    const double rpm = c.rotary_speed / units::kRpm;
-    stems.push_back({{c.kind, c.excitation}, rpm, c.frequency});
+  for (const model::CriticalSpeed& c : r.critical_speeds) {
+    const double rpm = c.rpm;
+    stems.push_back({{model::mode_kind_name(c.kind), c.label}, rpm, c.frequency_hz});
     if (rpm > rpm_max) continue;
     const double lo = rpm * (1.0 - avoid_band);
     const double hi = rpm * (1.0 + avoid_band);

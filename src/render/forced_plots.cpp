@@ -60,14 +60,14 @@ PlotSpec resonance_curve_plot(const model::Study& study, const pro::ForcedResult
   }
   // 1x lateral critical speeds inside the sweep, labelled by mode when there are few (a cluster
   // of labels would hide the curve: then the legend gives their range).
-  std::vector<const pro::CriticalSpeed*> inside;
-  for (const pro::CriticalSpeed& c : r.critical_speeds) {
+  std::vector<const model::CriticalSpeed*> inside;
+  for (const model::CriticalSpeed& c : r.critical_speeds) {
     if (c.multiple == 1 && c.kind == pro::ModeKind::kLateral && c.rpm >= lo && c.rpm <= hi) {
       inside.push_back(&c);
     }
   }
   const bool labelled = inside.size() <= 4;
-  for (const pro::CriticalSpeed* c : inside) {
+  for (const model::CriticalSpeed* c : inside) {
     spec.lines.push_back(
         {PlotAxisId::kX, c->rpm,
          labelled ? "mode " + std::to_string(c->mode) + " " + format_value(c->rpm) + " rpm" : "",

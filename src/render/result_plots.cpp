@@ -49,7 +49,7 @@ PlotSpec mode_shape_plot(const std::vector<ModeCurve>& modes,
   return spec;
 }
 
-PlotSpec critical_speed_plot(const std::vector<basic::CriticalSpeed>& speeds,
+PlotSpec critical_speed_plot(const std::vector<model::CriticalSpeed>& speeds,
                              const model::Range& speed_range, double operating_speed,
                              double band_fraction) {
   PlotSpec spec;
@@ -61,7 +61,7 @@ PlotSpec critical_speed_plot(const std::vector<basic::CriticalSpeed>& speeds,
   spec.x.max = speed_range.to / units::kRpm;
   // One series per excitation multiple, so the legend says which excitation a stem belongs to.
   std::map<int, Series> by_multiple;
-  for (const basic::CriticalSpeed& c : speeds) {
+  for (const model::CriticalSpeed& c : speeds) {
     const double rpm = c.rpm;
     // Critical speeds whose band lies wholly outside the chart's speed range are left out.
     if (rpm * (1.0 + band_fraction) < *spec.x.min || rpm * (1.0 - band_fraction) > *spec.x.max) {

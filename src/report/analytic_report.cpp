@@ -63,8 +63,8 @@ Table natfreq_modes_table(const analytic::RodModesResult& modes, const std::stri
       .add_column(col("Period", "period_s", D::kTime, F::kDefault, 5))
       .add_column(col("1x speed", "rpm_1x", D::kAngularVelocity, F::kDefault, 5, "rpm"));
   for (const analytic::RodMode& m : modes.modes) {
-    t.add_row({std::to_string(m.number), m.angular_frequency, 1.0 / m.frequency,
-               m.angular_frequency});
+    t.add_row(
+        {std::to_string(m.number), m.angular_frequency, 1.0 / m.frequency, m.angular_frequency});
   }
   return t;
 }
@@ -76,9 +76,9 @@ Table critical_speeds_table(const analytic::NatfreqResult& r) {
       .add_column(col("Mode", "mode", D::kDimensionless))
       .add_column(col("Excitation", "excitation", D::kDimensionless))
       .add_column(col("Frequency", "frequency_hz", D::kAngularVelocity, F::kDefault, 5, "Hz"));
-  for (const analytic::CriticalSpeed& c : r.critical_speeds) {
-    t.add_row({c.rotary_speed, c.kind, std::to_string(c.mode), c.excitation,
-               c.frequency * 2.0 * units::kPi});
+  for (const model::CriticalSpeed& c : r.critical_speeds) {
+    t.add_row({c.rpm * units::kRpm, model::mode_kind_name(c.kind), std::to_string(c.mode), c.label,
+               c.frequency_hz * 2.0 * units::kPi});
   }
   return t;
 }
@@ -122,13 +122,13 @@ nlohmann::json natfreq_json(const analytic::NatfreqResult& r, bool with_shapes) 
   j["axial_status"] = status_json(r.axial.report);
   j["torsional_status"] = status_json(r.torsional.report);
   nlohmann::json cs = nlohmann::json::array();
-  for (const analytic::CriticalSpeed& c : r.critical_speeds) {
-    cs.push_back({{"rpm", c.rotary_speed / units::kRpm},
-                  {"kind", c.kind},
-                  {"excitation", c.excitation},
+  for (const model::CriticalSpeed& c : r.critical_speeds) {
+    cs.push_back({{"rpm", c.rpm},
+                  {"kind", model::mode_kind_name(c.kind)},
+                  {"excitation", c.label},
                   {"multiple", c.multiple},
                   {"mode", c.mode},
-                  {"frequency_hz", c.frequency}});
+                  {"frequency_hz", c.frequency_hz}});
   }
   j["critical_speeds"] = cs;
   return j;

@@ -158,7 +158,7 @@ Table critical_speed_table(const basic::CriticalSpeedResult& r) {
       .add_column(col("Kind", "kind", Dimension::kDimensionless))
       .add_column(col("Frequency", "frequency", Dimension::kAngularVelocity, "Hz", 4))
       .add_column(col("Excitation", "excitation", Dimension::kDimensionless));
-  for (const basic::CriticalSpeed& c : r.critical_speeds) {
+  for (const model::CriticalSpeed& c : r.critical_speeds) {
     t.add_row({rpm(c.rpm), rpm(c.band_low), rpm(c.band_high), std::to_string(c.mode),
                std::string(basic::mode_kind_name(c.kind)), hz(c.frequency_hz), c.label});
   }
@@ -307,7 +307,7 @@ nlohmann::json critical_speeds_json(const basic::CriticalSpeedResult& r) {
          {"shape", mode_shape_json(mode.shape)}});
   }
   j["critical_speeds"] = nlohmann::json::array();
-  for (const basic::CriticalSpeed& c : r.critical_speeds) {
+  for (const model::CriticalSpeed& c : r.critical_speeds) {
     j["critical_speeds"].push_back({{"rpm", c.rpm},
                                     {"mode", c.mode},
                                     {"kind", basic::mode_kind_name(c.kind)},

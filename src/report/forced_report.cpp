@@ -106,7 +106,7 @@ json forced_json(const pro::ForcedResult& r, bool with_profiles) {
   j["point_status"] = status;
   j["harmonics"] = harmonics;
   json crit = json::array();
-  for (const pro::CriticalSpeed& c : r.critical_speeds) {
+  for (const model::CriticalSpeed& c : r.critical_speeds) {
     crit.push_back({{"mode", c.mode},
                     {"kind", pro::mode_kind_name(c.kind)},
                     {"frequency_hz", c.frequency_hz},
@@ -292,7 +292,7 @@ Table forced_critical_speed_table(const pro::ForcedResult& r) {
       .add_column(col("Frequency", "frequency_hz", D::kAngularVelocity, F::kDefault, 5, "Hz"))
       .add_column(col("Excitation", "label", D::kDimensionless))
       .add_column(col("Critical speed", "rpm", D::kAngularVelocity, F::kDefault, 5, "rpm"));
-  for (const pro::CriticalSpeed& c : r.critical_speeds) {
+  for (const model::CriticalSpeed& c : r.critical_speeds) {
     t.add_row({static_cast<double>(c.mode), std::string(pro::mode_kind_name(c.kind)),
                c.frequency_hz * units::kHertz, c.label, c.rpm * units::kRpm});
   }

@@ -162,7 +162,7 @@ Table modal_critical_speed_table(const pro::ModalResult& r) {
           col("Band low", "band_low_rad_s", Dimension::kAngularVelocity, Flavour::kDefault, "rpm"))
       .add_column(col("Band high", "band_high_rad_s", Dimension::kAngularVelocity,
                       Flavour::kDefault, "rpm"));
-  for (const pro::CriticalSpeed& c : r.critical_speeds) {
+  for (const model::CriticalSpeed& c : r.critical_speeds) {
     t.add_row({std::to_string(c.mode), std::string(pro::mode_kind_name(c.kind)), c.label,
                c.rpm * units::kRpm, c.band_low * units::kRpm, c.band_high * units::kRpm});
   }
@@ -198,7 +198,7 @@ nlohmann::json modal_json(const pro::ModalResult& r) {
   }
   j["modes"] = modes;
   nlohmann::json cs = nlohmann::json::array();
-  for (const pro::CriticalSpeed& c : r.critical_speeds) {
+  for (const model::CriticalSpeed& c : r.critical_speeds) {
     cs.push_back({{"mode", c.mode},
                   {"kind", pro::mode_kind_name(c.kind)},
                   {"multiple", c.multiple},

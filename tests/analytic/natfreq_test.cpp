@@ -77,11 +77,12 @@ TEST(NatfreqCriticalSpeeds, BitExcitationsAndRpm) {
   ASSERT_TRUE(r.report.ok());
   ASSERT_EQ(r.critical_speeds.size(), 2u * 2u * 6u);
   for (std::size_t i = 1; i < r.critical_speeds.size(); ++i) {
-    EXPECT_LE(r.critical_speeds[i - 1].rotary_speed, r.critical_speeds[i].rotary_speed);
+    EXPECT_LE(r.critical_speeds[i - 1].rpm, r.critical_speeds[i].rpm);
   }
   for (const CriticalSpeed& c : r.critical_speeds) {
     // 60 f / k rpm
-    EXPECT_NEAR(c.rotary_speed / units::kRpm, 60.0 * c.frequency / c.multiple, 1e-9);
+    EXPECT_NEAR(c.rpm, 60.0 * c.frequency_hz / c.multiple, 1e-9);
+    EXPECT_EQ(c.excitation, model::Excitation::kBitPass);
   }
   EXPECT_EQ(r.damping, "undamped");
   s.bha.components.erase(s.bha.components.begin());

@@ -59,7 +59,7 @@ Peak imbalance_peak(const model::Study& s, double motor_rpm) {
   const pro::ForcedResult r = pro::analyse_forced(s, o);
   EXPECT_TRUE(r.report.ok()) << r.report.message;
   Peak p;
-  for (const pro::CriticalSpeed& c : r.critical_speeds) {
+  for (const model::CriticalSpeed& c : r.critical_speeds) {
     if (c.kind == pro::ModeKind::kLateral) {
       p.critical_rpm = c.rpm;
       break;

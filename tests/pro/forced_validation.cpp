@@ -194,7 +194,7 @@ std::vector<double> peaks(const std::vector<double>& x, const std::vector<double
 // Critical speeds [rpm] of one kind, duplicates (the two lateral planes) merged.
 std::vector<double> critical_rpm(const pro::ForcedResult& r, pro::ModeKind kind, double below) {
   std::vector<double> out;
-  for (const pro::CriticalSpeed& c : r.critical_speeds) {
+  for (const model::CriticalSpeed& c : r.critical_speeds) {
     if (c.kind != kind || c.rpm > below) continue;
     if (!out.empty() && std::abs(c.rpm - out.back()) < 0.005 * c.rpm) continue;
     out.push_back(c.rpm);

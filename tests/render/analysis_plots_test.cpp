@@ -137,7 +137,7 @@ TEST(AnalysisPlots, CriticalSpeedChartMatchesTheResult) {
     stems += ser.x.size();
   }
   EXPECT_EQ(stems, r.critical_speeds.size());
-  for (const basic::CriticalSpeed& c : r.critical_speeds) {
+  for (const model::CriticalSpeed& c : r.critical_speeds) {
     bool found = false;
     for (const Series& ser : spec.series) {
       if (ser.label.rfind(basic::mode_kind_name(c.kind), 0) != 0) continue;
@@ -181,7 +181,7 @@ TEST(AnalysisPlots, CriticalSpeedChartMatchesTheResult) {
   const Image img = render_panels({spec}, 900, 420, {}, &layouts);
   ASSERT_EQ(layouts.size(), 1u);
   const ts::PlotFrame f = ts::frame_of(layouts[0]);
-  for (const basic::CriticalSpeed& c : r.critical_speeds) {
+  for (const model::CriticalSpeed& c : r.critical_speeds) {
     if (c.rpm > f.x_max) continue;
     // Lateral blue, axial vermillion, torsional green (palette 0, 1, 2).
     const Rgba want = series_color(c.kind == basic::ModeKind::kLateral ? 0

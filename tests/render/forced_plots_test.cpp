@@ -215,7 +215,7 @@ TEST_F(ForcedPlots, ResonanceCurveIsTheSweepWithCriticalSpeedsAndThreshold) {
   // A vertical line per 1x lateral critical speed inside 40..180 rpm, the operating rpm, and the
   // threshold as a horizontal line at 60000 N.m.
   int crit = 0;
-  for (const pro::CriticalSpeed& c : r.critical_speeds) {
+  for (const model::CriticalSpeed& c : r.critical_speeds) {
     if (c.multiple == 1 && c.kind == pro::ModeKind::kLateral && c.rpm >= 40.0 && c.rpm <= 180.0)
       ++crit;
   }
@@ -251,7 +251,7 @@ TEST_F(ForcedPlots, ResonanceCurveIsTheSweepWithCriticalSpeedsAndThreshold) {
   for (double rpm : {45.0, 110.0, 175.0})
     EXPECT_TRUE(ts::plotted_at(img, f, series_color(1), rpm, threshold_ftlbf, 2)) << rpm;
   EXPECT_GT(ts::column_share(img, f, series_color(2), 20, f.px(50.0)), 0.35);
-  for (const pro::CriticalSpeed& c : r.critical_speeds) {
+  for (const model::CriticalSpeed& c : r.critical_speeds) {
     if (c.multiple == 1 && c.kind == pro::ModeKind::kLateral && c.rpm >= 40.0 && c.rpm <= 180.0) {
       EXPECT_GT(ts::column_share(img, f, series_color(4), 20, f.px(c.rpm)), 0.2) << c.rpm;
     }

@@ -116,14 +116,14 @@ TEST(Headless, ResultBuildersRender) {
   const model::Study s = ts::motor_bha_study();
   // Natural frequency f [Hz] excited k times per revolution: critical at 60 f / k rpm.
   auto speed = [](const char* label, double f, int k) {
-    basic::CriticalSpeed c;
+    model::CriticalSpeed c;
     c.label = label;
     c.frequency_hz = f;
     c.multiple = k;
     c.rpm = 60.0 * f / k;
     return c;
   };
-  const std::vector<basic::CriticalSpeed> speeds = {speed("M1", 1.6, 1), speed("M2", 3.1, 1),
+  const std::vector<model::CriticalSpeed> speeds = {speed("M1", 1.6, 1), speed("M2", 3.1, 1),
                                                     speed("M1", 1.6, 6)};
   const PlotSpec spec =
       critical_speed_plot(speeds, s.ranges.rotary_speed, s.operating.rotary_speed, 0.15);

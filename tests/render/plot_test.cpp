@@ -97,7 +97,7 @@ TEST(WellPlots, OilfieldUnitsMarksAndEmptySurvey) {
 
 TEST(ResultPlots, CriticalSpeedsInRpmWithBands) {
   // 2 Hz natural frequency excited once and six times per revolution: 120 and 20 rpm.
-  std::vector<basic::CriticalSpeed> speeds(2);
+  std::vector<model::CriticalSpeed> speeds(2);
   for (int i = 0; i < 2; ++i) {
     speeds[i].label = "Mode 1";
     speeds[i].frequency_hz = 2.0;

@@ -143,8 +143,8 @@ void check_natfreq(const model::Study& study, const std::string& name) {
       EXPECT_TRUE(finite(m.frequency) && m.frequency >= 0.0) << name << ": mode " << m.number;
     }
   }
-  for (const analytic::CriticalSpeed& c : r.critical_speeds) {
-    EXPECT_TRUE(finite(c.rotary_speed) && c.rotary_speed >= 0.0) << name << ": " << c.kind;
+  for (const model::CriticalSpeed& c : r.critical_speeds) {
+    EXPECT_TRUE(finite(c.rpm) && c.rpm >= 0.0) << name << ": " << model::mode_kind_name(c.kind);
   }
 }
 

@@ -52,7 +52,7 @@ using Direct = std::function<std::vector<double>(const model::Study&)>;
 
 std::vector<double> critical_rpm(const basic::CriticalSpeedResult& r) {
   std::vector<double> v;
-  for (const basic::CriticalSpeed& c : r.critical_speeds)
+  for (const model::CriticalSpeed& c : r.critical_speeds)
     v.push_back(c.rpm);
   for (const basic::Mode& m : r.modal.modes)
     v.push_back(m.frequency_hz);

@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "bhadyn/analytic/rod_modes.hpp"
+#include "bhadyn/model/critical_speed.hpp"
 #include "bhadyn/model/settings.hpp"
 #include "bhadyn/model/status.hpp"
 #include "bhadyn/model/study.hpp"
@@ -69,14 +70,10 @@ struct Excitation {
   std::string label;  // "1x", "3x (roller cone)", "6x (PDC blades)"
 };
 
-struct CriticalSpeed {
-  double rotary_speed = 0.0;  // [rad/s] string speed at which multiple x speed = natural frequency
-  std::string kind;           // "axial" or "torsional"
-  int multiple = 1;           // excitations per revolution
-  std::string excitation;     // "1x", "3x (roller cone)", "6x (PDC blades)"
-  int mode = 0;               // mode number of that kind
-  double frequency = 0.0;     // [Hz] natural frequency
-};
+// The critical-speed type of every analysis (model/critical_speed.hpp). Here: excitation
+// kBitPass, `multiple` bit events per revolution, label the Excitation's, mode the rod mode's
+// number within its kind, no avoid band.
+using model::CriticalSpeed;
 
 struct NatfreqResult {
   std::vector<NatfreqSection> sections;  // bit first
@@ -86,7 +83,7 @@ struct NatfreqResult {
   RodModesResult axial;
   RodModesResult torsional;
   std::vector<Excitation> excitations;         // 1x and the bit's blade / cone count
-  std::vector<CriticalSpeed> critical_speeds;  // sorted by rotary speed
+  std::vector<CriticalSpeed> critical_speeds;  // ascending rpm
   std::string damping = "undamped";            // no damping in this model: peaks are unbounded
   std::string mud_model;                       // what is done with the mud, in words
   SolveReport report;                          // worst of the two solves
@@ -105,7 +102,7 @@ RodModel torsional_rod_model(const std::vector<NatfreqSection>& sections,
 // (cone count for roller cone, blade count for PDC; nothing more for BitKind::kOther).
 std::vector<Excitation> bit_excitations(const model::Study& study);
 // Critical speeds of a set of modes: omega_n / multiple for each excitation.
-std::vector<CriticalSpeed> critical_speeds(const RodModesResult& modes, const std::string& kind,
+std::vector<CriticalSpeed> critical_speeds(const RodModesResult& modes, model::ModeKind kind,
                                            const std::vector<Excitation>& excitations);
 
 }  // namespace bhadyn::analytic

@@ -26,23 +26,15 @@
 #include <vector>
 
 #include "bhadyn/basic/modal.hpp"
+#include "bhadyn/model/critical_speed.hpp"
 
 namespace bhadyn::basic {
 
-enum class Excitation { kStringOnce, kBitPass, kMotorNutation };
-const char* excitation_name(Excitation e);  // "1x", "bit", "motor"
-
-struct CriticalSpeed {
-  double rpm = 0.0;  // [rpm] critical string (surface) speed
-  int mode = 0;      // 1-based index into ModalResult::modes
-  ModeKind kind = ModeKind::kLateral;
-  double frequency_hz = 0.0;  // [Hz]
-  Excitation excitation = Excitation::kStringOnce;
-  int multiple = 1;        // k (blade / cone count, lobe count for the motor)
-  std::string label;       // "1x (imbalance, whirl, bent housing)", "6x PDC blades", ...
-  double band_low = 0.0;   // [rpm]
-  double band_high = 0.0;  // [rpm]
-};
+// The critical-speed type of every analysis (model/critical_speed.hpp); here mode is the 1-based
+// index into ModalResult::modes.
+using model::CriticalSpeed;
+using model::Excitation;
+using model::excitation_name;
 
 // [rpm] the required speed is at least this (a rotary or motor BHA rarely turns faster).
 inline constexpr double kDefaultRpmLimit = 250.0;

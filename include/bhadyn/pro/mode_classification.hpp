@@ -22,9 +22,9 @@ using model::ModeKind;  // model/mode_kind.hpp
 using fem::classify_mode;
 using fem::EnergyShares;
 
-// A critical speed: the straight-hole model's type (basic/critical_speeds.hpp), with
-// excitation kStringOnce (1x, lateral) or kBitPass (the bit multiple, axial and torsional).
-using basic::CriticalSpeed;
+// The critical-speed type of every analysis (model/critical_speed.hpp), here with excitation
+// kStringOnce (1x, lateral) or kBitPass (the bit multiple, axial and torsional).
+using model::CriticalSpeed;
 
 // One critical speed per mode: 1x for lateral modes, bit_multiple x for the others (skipped when
 // bit_multiple <= 0). Ascending rpm.

@@ -28,10 +28,10 @@ PlotSpec mode_shape_plot(const std::vector<ModeCurve>& modes,
                          const std::optional<BhaSchematic>& schematic, units::UnitSystem system);
 
 // Critical-speed chart: x = rotary speed [rpm] over `speed_range` [rad/s], a stem per critical
-// speed (basic::CriticalSpeed: rpm = 60 f / k) at the height of its natural frequency [Hz], one
+// speed (model::CriticalSpeed: rpm = 60 f / k) at the height of its natural frequency [Hz], one
 // series per multiple k, a shaded avoid band of +-band_fraction around each, and the operating
 // speed.
-PlotSpec critical_speed_plot(const std::vector<basic::CriticalSpeed>& speeds,
+PlotSpec critical_speed_plot(const std::vector<model::CriticalSpeed>& speeds,
                              const model::Range& speed_range, double operating_speed,
                              double band_fraction);
 
