@@ -84,6 +84,11 @@ class DrillstringModel : public SecondOrderSystem {
   Eigen::VectorXd restrict(const Eigen::VectorXd& full) const;
   // Reduced index of (node, dof 0..5), -1 when the statics fix it.
   int reduced_index(int node, int dof) const;
+  int node_count() const;
+  // [rad/s] frequency of the viscous equivalents of the mud and hysteretic damping.
+  double damping_frequency() const;
+  // [kg.m2] lumped polar inertia (rho J L / 2 per element end) of each node.
+  const Eigen::VectorXd& polar_inertia() const { return polar_inertia_; }
   // [rad] accumulated spin angle psi of every node (full vector's theta3 + psi_top(t)).
   Eigen::VectorXd spin_angles(const Eigen::VectorXd& reduced, double t) const;
 
@@ -100,14 +105,24 @@ class DrillstringModel : public SecondOrderSystem {
   void build_mass();
   void build_damping();
   void build_imbalances(const model::Study& study);
+  using Triplets = std::vector<Eigen::Triplet<double>>;
+  void add_gyroscopic(const Eigen::VectorXd& u, const Eigen::VectorXd& v, double top_speed,
+                      double top_accel, bool with_tangent, ForceEvaluation& out, Triplets& kt,
+                      Triplets& ct) const;
+  void add_imbalance(const Eigen::VectorXd& u, const Eigen::VectorXd& v, double t,
+                     bool with_tangent, ForceEvaluation& out, Triplets& kt, Triplets& ct) const;
 
   pro::StaticsResult statics_;
   DrillstringModelOptions options_;
-  Eigen::SparseMatrix<double> mass_;     // [kg] reduced
-  Eigen::SparseMatrix<double> damping_;  // [N.s/m] reduced, constant viscous
-  Eigen::VectorXd spin_mass_column_;     // [kg.m] reduced M e_spin (drive inertia)
-  Eigen::VectorXd polar_inertia_;        // [kg.m2] lumped per node
-  Eigen::VectorXd external_;             // [N] reduced f_ext
+  Eigen::SparseMatrix<double> mass_;  // [kg] reduced
+  model::Fluid fluid_;
+  fem::PatternAssembler pattern_;                 // reduced tangent of the static model
+  Eigen::SparseMatrix<double> damping_;           // [N.s/m] reduced, constant stationary viscous
+  Eigen::SparseMatrix<double> internal_damping_;  // [N.s/m] reduced, rotating C_i
+  Eigen::SparseMatrix<double> internal_circulation_;  // [N/m per rad/s] reduced C_i S
+  Eigen::VectorXd spin_mass_column_;                  // [kg.m] reduced M e_spin (drive inertia)
+  Eigen::VectorXd polar_inertia_;                     // [kg.m2] lumped per node
+  Eigen::VectorXd external_;                          // [N] reduced f_ext
   std::vector<EccentricMass> eccentric_;
 };
 
