@@ -104,8 +104,9 @@ SolveReport NewmarkIntegrator::step(SecondOrderSystem& system, IntegratorState& 
   const double inertia_coefficient =
       (1.0 - am) * mass.diagonal().cwiseAbs().maxCoeff() / (scheme_.beta * dt * dt);  // [N/m]
 
-  if (factor_step_ != dt)
-    factor_step_ = 0.0;  // the kept factorisation belongs to another step size
+  // The kept factorisation belongs to another step size (a relative difference of round-off size,
+  // e.g. the last step of an advance() ending on a sampling time, is the same step).
+  if (std::abs(factor_step_ - dt) > 1e-9 * dt) factor_step_ = 0.0;
   Eigen::VectorXd u_new = kin.u_tilde + (scheme_.beta * dt * dt) * state.a;  // a+ = a
   Eigen::VectorXd a_new = state.a, v_new = kin.velocity(a_new);
   ForceEvaluation f;
