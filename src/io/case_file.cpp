@@ -137,13 +137,31 @@ void parse_ranges(const JsonObject& top, model::OperatingRanges& r) {
   o.range("flow_rate", D::kFlowRate, F::kDefault, r.flow_rate);
 }
 
+std::vector<model::Sensor> parse_sensors(const JsonObject& top) {
+  const nlohmann::json* v = top.get("sensors");
+  if (v == nullptr) return {};
+  const nlohmann::json& arr = detail::require_array(*v, "sensors");
+  std::vector<model::Sensor> out;
+  for (std::size_t i = 0; i < arr.size(); ++i) {
+    const JsonObject o(arr[i], index_path("sensors", i), top.system(),
+                       {"name", "distance_from_bit"});
+    model::Sensor s;
+    o.string("name", s.name);
+    if (s.name.empty()) throw InputError(o.path("name"), "missing required field \"name\"");
+    s.distance_from_bit =
+        o.required_quantity("distance_from_bit", D::kLength, F::kDefault, Check::kNonNegative);
+    out.push_back(s);
+  }
+  return out;
+}
+
 model::Study parse_study_unchecked(const nlohmann::json& doc, const ToolLibrary& library,
                                    const std::filesystem::path& base_dir) {
   model::Study study;
   study.units = detail::read_unit_system(doc, "");
   const JsonObject top(doc, "", study.units,
                        {"bhadyn", "name", "description", "units", "bha", "drill_string", "survey",
-                        "hole", "fluid", "operating", "ranges", "analysis"});
+                        "hole", "fluid", "operating", "ranges", "analysis", "sensors"});
   int version = kCaseFormatVersion;
   top.integer("bhadyn", version, 0, 1000000);
   if (version != kCaseFormatVersion) {
@@ -164,6 +182,7 @@ model::Study parse_study_unchecked(const nlohmann::json& doc, const ToolLibrary&
   if (const nlohmann::json* a = top.get("analysis")) {
     study.analysis = detail::parse_analysis(*a, study.units);
   }
+  study.sensors = parse_sensors(top);
   model::validate(study);
   return study;
 }
@@ -246,6 +265,13 @@ nlohmann::ordered_json study_to_json(const model::Study& study) {
       {"rpm", detail::range_to_json(study.ranges.rotary_speed, D::kAngularVelocity, sys)},
       {"flow_rate", detail::range_to_json(study.ranges.flow_rate, D::kFlowRate, sys)}};
   j["analysis"] = detail::analysis_to_json(study.analysis, sys);
+  if (!study.sensors.empty()) {
+    j["sensors"] = nlohmann::ordered_json::array();
+    for (const model::Sensor& s : study.sensors) {
+      j["sensors"].push_back(
+          {{"name", s.name}, {"distance_from_bit", q(s.distance_from_bit, D::kLength)}});
+    }
+  }
   return j;
 }
 

@@ -1,10 +1,12 @@
 #include "bhadyn/model/study.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <sstream>
 #include <string>
 
+#include "bhadyn/model/bha.hpp"
 #include "bhadyn/model/error.hpp"
 #include "bhadyn/model/trajectory.hpp"
 #include "bhadyn/model/units.hpp"
@@ -72,8 +74,8 @@ void validate_component(const Component& c, const std::string& path) {
   if (c.tool_joint) {
     require(c.tool_joint->od >= c.od, path + ".tool_joint.od",
             "tool-joint OD " + inches(c.tool_joint->od) + " is smaller than the body OD");
-    require(c.tool_joint->id >= 0.0 && c.tool_joint->id < c.tool_joint->od,
-            path + ".tool_joint.id", "tool-joint bore must be smaller than its OD");
+    require(c.tool_joint->id >= 0.0 && c.tool_joint->id < c.tool_joint->od, path + ".tool_joint.id",
+            "tool-joint bore must be smaller than its OD");
     require(c.tool_joint->length >= 0.0 && c.tool_joint->length < c.tool_joint->joint_length,
             path + ".tool_joint.length", "tool-joint length must be shorter than a joint of pipe");
   }
@@ -123,6 +125,35 @@ std::vector<std::string> hole_gaps(const Wellbore& well, double bit_md) {
   return out;
 }
 
+bool valid_sensor_name(const std::string& name) {
+  return !name.empty() && std::all_of(name.begin(), name.end(), [](char ch) {
+    return std::isalnum(static_cast<unsigned char>(ch)) != 0 || ch == '_' || ch == '-' || ch == '.';
+  });
+}
+
+// Named sensors: a valid, unique name and a position on the laid-out string.
+void validate_sensors(const Study& study) {
+  const double length = layout_string(study.bha, study.drill_string, bit_depth(study)).total_length;
+  for (std::size_t i = 0; i < study.sensors.size(); ++i) {
+    const Sensor& s = study.sensors[i];
+    const std::string path = "sensors[" + std::to_string(i) + "]";
+    require(valid_sensor_name(s.name), path + ".name",
+            "sensor name \"" + s.name +
+                "\" must be non-empty and made of letters, digits, '_', '-' and '.'");
+    for (std::size_t j = 0; j < i; ++j) {
+      require(
+          study.sensors[j].name != s.name, path + ".name",
+          "sensor name \"" + s.name + "\" is already used by sensors[" + std::to_string(j) + "]");
+    }
+    require(std::isfinite(s.distance_from_bit) && s.distance_from_bit >= 0.0,
+            path + ".distance_from_bit", "distance from bit must not be negative");
+    std::ostringstream os;
+    os << "the sensor is " << s.distance_from_bit
+       << " m from the bit, beyond the top of the string (" << length << " m from the bit)";
+    require(s.distance_from_bit <= length + 1e-9, path + ".distance_from_bit", os.str());
+  }
+}
+
 }  // namespace
 
 double bit_depth(const Study& study) {
@@ -151,8 +182,10 @@ void validate(const Study& study) {
           "mud density must be between 0 and the density of steel");
   require(std::isfinite(study.operating.wob) && study.operating.wob >= 0.0, "operating.wob",
           "weight on bit must not be negative");
-  require(study.operating.rotary_speed >= 0.0, "operating.rpm", "rotary speed must not be negative");
-  require(study.operating.bit_depth >= 0.0, "operating.bit_depth", "bit depth must not be negative");
+  require(study.operating.rotary_speed >= 0.0, "operating.rpm",
+          "rotary speed must not be negative");
+  require(study.operating.bit_depth >= 0.0, "operating.bit_depth",
+          "bit depth must not be negative");
 
   const double depth = bit_depth(study);
   double distance = 0.0;
@@ -198,6 +231,7 @@ void validate(const Study& study) {
   };
   check_string(study.bha.components, "bha");
   check_string(study.drill_string.sections, "drill_string.sections");
+  validate_sensors(study);
 }
 
 std::vector<std::string> warnings(const Study& study) {
@@ -205,7 +239,8 @@ std::vector<std::string> warnings(const Study& study) {
   const double depth = bit_depth(study);
   const double bha = bha_length(study.bha);
   if (!study.wellbore.survey.empty() && depth - bha < study.wellbore.survey.front().md) {
-    out.push_back("the BHA (" + std::to_string(bha) + " m) is longer than the well above the bit (" +
+    out.push_back("the BHA (" + std::to_string(bha) +
+                  " m) is longer than the well above the bit (" +
                   std::to_string(depth - study.wellbore.survey.front().md) + " m)");
   }
   if (!study.wellbore.survey.empty() && depth > study.wellbore.survey.back().md + 1e-6) {

@@ -7,6 +7,7 @@
 
 #include "bhadyn/model/bha.hpp"
 #include "bhadyn/model/operating.hpp"
+#include "bhadyn/model/sensor.hpp"
 #include "bhadyn/model/settings.hpp"
 #include "bhadyn/model/units.hpp"
 #include "bhadyn/model/wellbore.hpp"
@@ -24,6 +25,7 @@ struct Study {
   OperatingPoint operating;
   OperatingRanges ranges;
   AnalysisSettings analysis;
+  std::vector<Sensor> sensors;  // named sensors of the time-domain simulation (model/sensor.hpp)
   bool operator==(const Study&) const = default;
 };
 
