@@ -23,7 +23,7 @@ include(BhadynLayer)
 # Layers, lowest first. Each is one library target `bhadyn_<layer>` built from src/<layer>/*.cpp
 # with public headers in include/bhadyn/<layer>/; a layer links only to the layers below it.
 bhadyn_add_layer(model DEPS Eigen3::Eigen)
-bhadyn_add_layer(io DEPS model nlohmann_json::nlohmann_json)
+bhadyn_add_layer(io DEPS model nlohmann_json::nlohmann_json bhadyn::hdf5)
 bhadyn_add_layer(analytic DEPS model)
 bhadyn_add_layer(fem DEPS model bhadyn::cholmod Eigen3::Eigen bhadyn::spectra)
 bhadyn_add_layer(basic DEPS analytic fem)

@@ -51,3 +51,11 @@ find_library(BLAS_LIBRARY blas REQUIRED)
 add_library(bhadyn::lapacke INTERFACE IMPORTED)
 target_include_directories(bhadyn::lapacke INTERFACE ${LAPACKE_INCLUDE_DIR})
 target_link_libraries(bhadyn::lapacke INTERFACE ${LAPACKE_LIBRARY} ${LAPACK_LIBRARY} ${BLAS_LIBRARY})
+
+# HDF5 (Debian 12: libhdf5-dev, the serial library): the time-domain state and sensor history of
+# `bhadyn simulate` (io/hdf5_file.hpp). Used by the io layer only.
+find_package(HDF5 REQUIRED COMPONENTS C)
+add_library(bhadyn::hdf5 INTERFACE IMPORTED)
+target_include_directories(bhadyn::hdf5 INTERFACE ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
+target_link_libraries(bhadyn::hdf5 INTERFACE ${HDF5_C_LIBRARIES})
+target_compile_definitions(bhadyn::hdf5 INTERFACE ${HDF5_C_DEFINITIONS})

@@ -1,6 +1,7 @@
 #include "bhadyn/io/atomic_file.hpp"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -56,6 +57,56 @@ void write_file_atomic(const std::filesystem::path& path, std::string_view conte
     const std::string err = std::strerror(errno);
     ::unlink(tmp.c_str());
     fail(path, "cannot replace the file (" + err + "); the existing file is unchanged");
+  }
+}
+
+AtomicTextFile::AtomicTextFile(std::filesystem::path path) : path_(std::move(path)) {
+  const std::filesystem::path dir = path_.has_parent_path() ? path_.parent_path() : ".";
+  temporary_ = (dir / ("." + path_.filename().string() + ".tmpXXXXXX")).string();
+  fd_ = ::mkstemp(temporary_.data());
+  if (fd_ < 0) {
+    fail(path_, std::string("cannot create a temporary file next to it: ") + std::strerror(errno));
+  }
+}
+
+AtomicTextFile::~AtomicTextFile() {
+  if (fd_ >= 0) {
+    ::close(fd_);
+    ::unlink(temporary_.c_str());
+  }
+}
+
+void AtomicTextFile::write(std::string_view text) {
+  buffer_.append(text);
+  if (buffer_.size() > (1u << 16)) flush();
+}
+
+void AtomicTextFile::flush() {
+  std::size_t written = 0;
+  while (written < buffer_.size()) {
+    const ssize_t n = ::write(fd_, buffer_.data() + written, buffer_.size() - written);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      fail(path_, std::string("write failed (") + std::strerror(errno) + ")");
+    }
+    written += static_cast<std::size_t>(n);
+  }
+  buffer_.clear();
+}
+
+void AtomicTextFile::commit() {
+  flush();
+  if (::fsync(fd_) != 0 || ::close(fd_) != 0) {
+    fd_ = -1;
+    ::unlink(temporary_.c_str());
+    fail(path_, std::string("write failed (") + std::strerror(errno) + ")");
+  }
+  fd_ = -1;
+  ::chmod(temporary_.c_str(), 0644);
+  if (::rename(temporary_.c_str(), path_.c_str()) != 0) {
+    const std::string err = std::strerror(errno);
+    ::unlink(temporary_.c_str());
+    fail(path_, "cannot replace the file (" + err + ")");
   }
 }
 

@@ -3,6 +3,7 @@
 // flush and fsync it, then rename it over the target (atomic on POSIX file systems).
 
 #include <filesystem>
+#include <string>
 #include <string_view>
 
 namespace bhadyn::io {
@@ -10,6 +11,27 @@ namespace bhadyn::io {
 // Throws InputError (field empty, file = path) when the folder is not writable or the write fails;
 // the existing file is then untouched and the temporary file removed.
 void write_file_atomic(const std::filesystem::path& path, std::string_view content);
+
+// A text file written in pieces (a CSV growing row by row): the rows go to a temporary sibling,
+// commit() flushes, fsyncs and renames it onto `path`; destroyed without commit() it removes the
+// temporary and leaves any existing file untouched. Failures throw InputError naming the file.
+class AtomicTextFile {
+ public:
+  explicit AtomicTextFile(std::filesystem::path path);
+  ~AtomicTextFile();
+  AtomicTextFile(const AtomicTextFile&) = delete;
+  AtomicTextFile& operator=(const AtomicTextFile&) = delete;
+  void write(std::string_view text);
+  void flush();
+  void commit();
+  const std::filesystem::path& path() const { return path_; }
+
+ private:
+  std::filesystem::path path_;
+  std::string temporary_;
+  int fd_ = -1;
+  std::string buffer_;
+};
 
 // Reads a whole file; throws InputError naming the file when it cannot be read.
 std::string read_file(const std::filesystem::path& path);
