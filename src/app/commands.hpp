@@ -2,7 +2,8 @@
 // The CLI's command registry. Each cmd_*.cpp registers one command with a static Registrar; main
 // builds the CLI11 app from the registry. Conventions for every command:
 //   bhadyn COMMAND CASE [--json PATH|-] [--csv DIR] [--units oilfield|si]
-// Exit codes: 0 ok, 2 bad input, 3 numerical failure (diagnostics printed), 1 anything else.
+// Exit codes: 0 ok, 2 bad input, 3 numerical failure (diagnostics printed), 1 anything else,
+// 130 interrupted by Ctrl-C with valid partial outputs (`simulate`).
 
 #include <CLI/CLI.hpp>
 #include <functional>
@@ -20,6 +21,7 @@ inline constexpr int kExitOk = 0;
 inline constexpr int kExitOther = 1;
 inline constexpr int kExitBadInput = 2;
 inline constexpr int kExitNumerical = 3;
+inline constexpr int kExitInterrupted = 130;  // 128 + SIGINT, the shell's convention
 
 // Options shared by the commands that read a case file.
 struct CommonOptions {

@@ -50,3 +50,42 @@ bhadyn_cli_test(cli.lateral_map.forced_option_alone 2 ARGS lateral-map
                 STDERR "--threshold requires --forced")
 set_tests_properties(cli.lateral_map.forced_text cli.lateral_map.forced_csv PROPERTIES
                      ENVIRONMENT BHADYN_TOOL_LIBRARY=${PROJECT_SOURCE_DIR}/tool_library)
+
+# `bhadyn simulate` (issue 14) on the shipped rotary pendulum example (three named sensors) and on
+# small bad cases. The SIGINT run and the HDF5 read-back are gtests: tests/report/simulate_cli_test.cpp.
+set(bhadyn_rotary_example ${PROJECT_SOURCE_DIR}/examples/rotary-pendulum-12in.json)
+set(bhadyn_simulate_out ${CMAKE_CURRENT_BINARY_DIR}/simulate_cli)
+bhadyn_cli_test(cli.simulate.bad_duration 2 ARGS simulate ${bhadyn_rotary_example} --duration "-1 s"
+                STDERR "--duration: the duration must be positive")
+bhadyn_cli_test(cli.simulate.bad_duration_unit 2 ARGS simulate ${bhadyn_rotary_example}
+                --duration "3 kg" STDERR "--duration: .*time")
+bhadyn_cli_test(cli.simulate.sensor_unknown_key 2 ARGS simulate
+                ${bhadyn_cli_data}/cli_sim_sensor_unknown_key.json
+                STDERR "cli_sim_sensor_unknown_key.json: sensors\\[0\\]\\.channel: unknown key \"channel\"; valid keys: name, distance_from_bit")
+bhadyn_cli_test(cli.simulate.sensor_beyond_string 2 ARGS simulate
+                ${bhadyn_cli_data}/cli_sim_sensor_beyond_string.json
+                STDERR "sensors\\[1\\]\\.distance_from_bit: the sensor is 3657.6 m from the bit, beyond the top of the string \\(3048 m from the bit\\)")
+bhadyn_cli_test(cli.simulate.sensor_above_model 2 ARGS simulate
+                ${bhadyn_cli_data}/cli_sim_sensor_above_model.json --duration "0.1 s"
+                STDERR "sensors\\[1\\]\\.distance_from_bit: sensor \"high\" is 1524 m from the bit, above the top of the model")
+# A short run of the bottom 30 m (378 DOFs, about 1 s): after the 0.1 s ramp every sensor turns at
+# the operating 80 rpm of the case (the top drive's speed; the torsional transient of the 30 m
+# model has decayed to < 0.01 % by 0.4 s: 1 % leaves room for the step), and the near-bit sensor
+# carries the torque on bit, 8000 ft.lbf = 10846.6 N.m (no friction in the dynamic model:
+# torsional equilibrium; 1 %).
+bhadyn_cli_test(cli.simulate.json 0 ARGS simulate ${bhadyn_rotary_example} --model-length "30 m"
+                --ramp "0.1 s" --duration "0.4 s" --output-interval "10 ms" --json -
+                JSON status = completed samples 41 41 steps 1 100000
+                     sensors.near_bit.rpm.last 79.2 80.8 sensors.collar_3.rpm.last 79.2 80.8
+                     sensors.near_bit.torque.last 10738 10955 real_time_factor 0 1e6
+                     newton_iterations_per_step 0.5 25 factorizations_per_step 0 25)
+bhadyn_cli_test(cli.simulate.csv_and_hdf5 0 ARGS simulate ${bhadyn_rotary_example}
+                --model-length "30 m" --ramp "0.1 s" --duration "0.1 s" --out ${bhadyn_simulate_out}
+                STDOUT "simulate: completed, 0.1 s simulated.*near_bit +displacement_hs +m"
+                FILES ${bhadyn_simulate_out}/sensor_near_bit.csv
+                      "^time \\[s\\],displacement_hs \\[m\\],displacement_rs \\[m\\],radial_offset \\[m\\],velocity_hs \\[m/s\\],velocity_rs \\[m/s\\],acceleration_hs \\[m/s2\\],acceleration_rs \\[m/s2\\],bending_moment \\[N.m\\],torque \\[N.m\\],axial_force \\[N\\],contact_force \\[N\\],rpm \\[rpm\\]\n0,"
+                      ${bhadyn_simulate_out}/simulation.h5 "HDF")
+foreach(t cli.simulate.json cli.simulate.csv_and_hdf5 cli.simulate.sensor_above_model
+        cli.simulate.bad_duration cli.simulate.bad_duration_unit)
+  set_tests_properties(${t} PROPERTIES ENVIRONMENT BHADYN_TOOL_LIBRARY=${PROJECT_SOURCE_DIR}/tool_library)
+endforeach()

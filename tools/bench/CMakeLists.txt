@@ -10,3 +10,10 @@ add_executable(bhadyn_bench_forced bench_forced.cpp)
 target_link_libraries(bhadyn_bench_forced PRIVATE bhadyn::pro)
 target_include_directories(bhadyn_bench_forced PRIVATE ${PROJECT_SOURCE_DIR}/tests/pro)
 bhadyn_warnings(bhadyn_bench_forced)
+
+# Hand-run benchmark of the time-domain simulation: real-time factor of the rotary pendulum
+# example at 120 rpm for 30 m, 120 m and 500 m models (docs/performance.md).
+add_executable(bhadyn_bench_simulate bench_simulate.cpp)
+target_link_libraries(bhadyn_bench_simulate PRIVATE bhadyn::study bhadyn::io)
+target_compile_definitions(bhadyn_bench_simulate PRIVATE BHADYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+bhadyn_warnings(bhadyn_bench_simulate)
