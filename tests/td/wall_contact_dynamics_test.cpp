@@ -66,7 +66,8 @@ TangentError tangent_error(const pro::ContactPoint& cp, const DynamicContactOpti
 
 // 400 random states around the wall: radius c +- 2 mm (gap, smoothing zone, contact), any angle,
 // lateral speed up to 0.2 m/s, axial up to 1e-3 m/s, spin -5 .. 5 rad/s, so that the slip ranges
-// from |s| >> v_eps (sliding) to |s| ~ v_eps (near sticking); with and without contact damping.
+// from |s| >> v_eps (sliding) to |s| ~ v_eps (near sticking); half without contact damping, half
+// with a contact damping ratio 1 (m_node = 100 kg), so that some states are clipped.
 TEST(WallContactDynamics, TangentsMatchFiniteDifferences) {
   const pro::ContactPoint cp = collar_contact();
   std::mt19937 rng(14);
