@@ -1,5 +1,6 @@
 #include "bhadyn/td/wall_contact_dynamics.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace bhadyn::td {
@@ -59,18 +60,31 @@ DynamicContactForce dynamic_contact_force(const pro::ContactPoint& contact,
   out.normal = n;
   out.penalty_force = fp;
 
-  // Normal force with contact damping, clipped at zero (no pulling).
+  // Normal force with contact damping, clipped at zero (no pulling). The damping ramps in over
+  // the penalty's smoothing length, a = min(1, p / delta), so that N is continuous at first touch
+  // (a damping force c_c p' switched on at p = 0 would jump and leave Newton without a solution).
   const Eigen::Vector2d& v = kin.velocity;
   const double c = options.damping;
-  const double trial = fp + c * n.dot(v);
+  const double p = elastic.penetration;
+  const double delta = contact.smoothing;
+  double ramp = 1.0;
+  Eigen::RowVector2d dramp_du = Eigen::RowVector2d::Zero();
+  if (p < delta) {
+    const Eigen::Vector2d centre = kin.offset + contact.eccentricity;
+    ramp = std::max(0.0, p / delta);
+    dramp_du = centre.transpose() / ((p + contact.clearance) * delta);  // dp/du = centre^T / rho
+  }
+  const double normal_speed = n.dot(v);  // [m/s] into the wall
+  const double trial = fp + c * ramp * normal_speed;
   if (!(trial > 0.0)) {
     out.clipped = true;
     return out;  // N = 0 on an open set: force and tangents 0
   }
   const double normal = trial;
-  const Eigen::RowVector2d dN_du = dfp_du + c * v.transpose() * dn_du;
+  const Eigen::RowVector2d dN_du =
+      dfp_du + c * (normal_speed * dramp_du + ramp * v.transpose() * dn_du);
   Eigen::RowVector4d dN_dvel = Eigen::RowVector4d::Zero();
-  dN_dvel.head<2>() = c * n.transpose();
+  dN_dvel.head<2>() = c * ramp * n.transpose();
   out.normal_force = normal;
 
   out.load.head<2>() = -normal * n;

@@ -90,9 +90,13 @@ TEST(WallContactDynamics, TangentsMatchFiniteDifferences) {
       x(4) = 2.0 * opt.slip_regularisation * uni(rng);
     }
     const DynamicContactForce f = dynamic_contact_force(cp, kinematics(x), opt);
-    // Skip states within FD reach of a kink (p = 0 and the clip N = 0): not differentiable.
-    const double trial_normal = f.penalty_force + opt.damping * f.normal.dot(x.segment<2>(2));
-    if (std::abs(f.penetration) < 1e-7 || (f.penalty_force > 0.0 && std::abs(trial_normal) < 1.0))
+    // Skip states within FD reach of a kink (p = 0, the end of the damping ramp p = delta, the
+    // clip N = 0): not differentiable there.
+    const double ramp = std::clamp(f.penetration / cp.smoothing, 0.0, 1.0);
+    const double trial_normal =
+        f.penalty_force + opt.damping * ramp * f.normal.dot(x.segment<2>(2));
+    if (std::abs(f.penetration) < 1e-7 || std::abs(f.penetration - cp.smoothing) < 1e-7 ||
+        (f.penalty_force > 0.0 && std::abs(trial_normal) < 1.0))
       continue;
     if (f.in_contact()) ++in_contact;
     if (f.clipped) ++clipped;
