@@ -4,9 +4,10 @@
 //
 // m = 1 kg, k = 1e4 N/m (omega_n = 100 rad/s), zeta = 0.01 (c = 2 zeta sqrt(k m) = 2 N s/m),
 // clearance c = 1 mm, disc radius R = 50 mm, k_w = 1e7 N/m, mu = 0.3, v_eps = 1e-4 m/s, spin
-// imposed. Started on the wall (penetration m c ((Omega R/c)^2 - omega_n^2) / k_w) with a small
-// backward kick. Rolling without slip gives omega_w = -Omega R / (c + delta) and
-// N = m r (omega_w^2 - omega_n^2) > 0 only for |omega_w| > omega_n, i.e. Omega > omega_n c/R = 2.
+// imposed. Started on the wall (penetration m c ((Omega R/c)^2 - omega_n^2) / k_w) with the
+// backward speed Omega R of rolling (the "kick"). Rolling without slip gives omega_w = -Omega R /
+// (c + delta) and N = m r (omega_w^2 - omega_n^2) > 0 only for |omega_w| > omega_n, i.e. Omega >
+// omega_n c/R = 2.
 
 #include <gtest/gtest.h>
 
