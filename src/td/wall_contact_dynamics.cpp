@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
+
+#include "bhadyn/model/error.hpp"
 
 namespace bhadyn::td {
 namespace {
@@ -37,7 +40,28 @@ Eigen::Matrix2d quarter_turn() {
 
 }  // namespace
 
+void validate(const DynamicContactOptions& options) {
+  if (!(options.damping >= 0.0 && std::isfinite(options.damping))) {
+    std::ostringstream m;
+    m << options.damping << " N s/m: expected a contact damping >= 0";
+    throw InputError("damping", m.str());
+  }
+  if (!(options.slip_regularisation > 0.0 && std::isfinite(options.slip_regularisation))) {
+    std::ostringstream m;
+    m << options.slip_regularisation
+      << " m/s: expected a friction regularisation speed > 0 (e.g. 1e-4 m/s)";
+    throw InputError("slip_regularisation", m.str());
+  }
+}
+
 double contact_damping(double stiffness, double node_mass, double damping_ratio) {
+  BHADYN_ASSERT(stiffness >= 0.0 && node_mass >= 0.0,
+                "stiffness " << stiffness << " N/m, node mass " << node_mass << " kg");
+  if (!(damping_ratio >= 0.0 && std::isfinite(damping_ratio))) {
+    std::ostringstream m;
+    m << damping_ratio << ": expected a damping ratio >= 0 (default 0.1)";
+    throw InputError("contact_damping_ratio", m.str());
+  }
   return 2.0 * damping_ratio * std::sqrt(stiffness * node_mass);
 }
 

@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <random>
 
+#include "bhadyn/model/error.hpp"
 #include "bhadyn/td/wall_contact_dynamics.hpp"
 
 namespace bhadyn::td {
@@ -161,6 +162,32 @@ TEST(WallContactDynamics, DefaultContactDamping) {
   // c_c = 2 zeta sqrt(k m): 115 kg on 1e8 N/m at zeta 0.1 -> 2 * 0.1 * sqrt(1.15e10) N s/m.
   EXPECT_NEAR(contact_damping(1e8, 115.0), 0.2 * std::sqrt(1.15e10), 1e-6);
   EXPECT_NEAR(contact_damping(1e6, 1.0, 0.5), 1e3, 1e-9);
+}
+
+TEST(WallContactDynamics, BadOptionsNameTheField) {
+  DynamicContactOptions opt;
+  EXPECT_NO_THROW(validate(opt));
+  opt.slip_regularisation = 0.0;
+  try {
+    validate(opt);
+    ADD_FAILURE() << "no InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "slip_regularisation");
+  }
+  opt.slip_regularisation = 1e-4;
+  opt.damping = -1.0;
+  try {
+    validate(opt);
+    ADD_FAILURE() << "no InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "damping");
+  }
+  try {
+    contact_damping(1e8, 100.0, -0.1);
+    ADD_FAILURE() << "no InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "contact_damping_ratio");
+  }
 }
 
 }  // namespace

@@ -38,10 +38,16 @@ struct DynamicContactOptions {
   double slip_regularisation = 1e-4;  // [m/s] v_eps of the tanh friction law
 };
 
+// Bad options: InputError("damping", ...) unless damping >= 0 (finite), InputError(
+// "slip_regularisation", ...) unless v_eps > 0 (finite). Callers add their field path prefix.
+void validate(const DynamicContactOptions& options);
+
 // Default contact damping: c_c = 2 zeta_c sqrt(k_c m_node), the damping ratio zeta_c of the
 // contact mode of a node of mass m_node on the penalty k_c (restitution of a clipped linear
 // spring-dashpot impact: 0.744 at the default zeta_c = 0.1, docs/theory/time-domain.md).
 constexpr double kDefaultContactDampingRatio = 0.1;  // [-]
+// InputError("contact_damping_ratio", ...) unless zeta_c >= 0 (finite); stiffness and mass must
+// be >= 0 (asserted: they come from the model, not from the user).
 double contact_damping(double stiffness, double node_mass,
                        double damping_ratio = kDefaultContactDampingRatio);
 
@@ -61,7 +67,7 @@ struct DynamicContactForce {
   bool in_contact() const { return normal_force > 0.0; }
 };
 
-// Requires options.slip_regularisation > 0 and options.damping >= 0 (callers validate input).
+// Requires validate(options) to pass.
 DynamicContactForce dynamic_contact_force(const pro::ContactPoint& contact,
                                           const ContactKinematics& kinematics,
                                           const DynamicContactOptions& options);
