@@ -76,7 +76,7 @@ JeffcottRun run_jeffcott(double spin, double duration, double dt, bool flip_fric
   run.ok = true;
   const auto& st = integrator.statistics();
   std::printf(
-      "Omega %.2f rad/s, dt %.1e s: whirl %.3f rad/s, r/c %.5f, N %.3f N, in contact "
+      "Omega %.2f rad/s, dt %.1e s: whirl %.5f rad/s, r/c %.6f, N %.5f N, in contact "
       "%.3f of the time; %ld steps, %ld Newton iterations, %ld factorisations\n",
       spin, dt, run.window.whirl_rate, run.window.mean_radius / kClearance, run.window.mean_normal,
       run.window.contact_fraction, steps, st.newton_iterations, st.factorizations);
@@ -119,15 +119,26 @@ TEST(JeffcottContact, BackwardRollingWhirlAndNormalForce) {
     const JeffcottRun run = run_jeffcott(c.spin, 1.0, 1e-5);
     ASSERT_TRUE(run.ok);
     const SteadyRolling steady = steady_rolling(c.spin);
-    std::printf("  steady rolling with slip: whirl %.4f rad/s, r/c %.6f, N %.4f N, slip %.3e m/s\n",
+    std::printf("  steady rolling with slip: whirl %.5f rad/s, r/c %.6f, N %.5f N, slip %.3e m/s\n",
                 steady.whirl, steady.radius / kClearance, steady.normal, steady.slip);
     EXPECT_NEAR(run.window.whirl_rate, c.whirl, 5e-4 * std::abs(c.whirl)) << c.spin;
     EXPECT_NEAR(run.window.mean_radius / kClearance, c.radius_ratio, 1e-4) << c.spin;
     EXPECT_NEAR(run.window.mean_normal, c.normal, 5e-3 * c.normal) << c.spin;
     EXPECT_EQ(run.window.contact_fraction, 1.0) << c.spin;
-    EXPECT_NEAR(run.window.whirl_rate, steady.whirl, 1e-5 * std::abs(steady.whirl)) << c.spin;
-    EXPECT_NEAR(run.window.mean_normal, steady.normal, 1e-3 * steady.normal) << c.spin;
+    EXPECT_NEAR(run.window.whirl_rate, steady.whirl, 1e-6 * std::abs(steady.whirl)) << c.spin;
+    EXPECT_NEAR(run.window.mean_normal, steady.normal, 1e-5 * steady.normal) << c.spin;
   }
+}
+
+// Case TDC-2, step convergence: doubling dt to 2e-5 s (Omega dt = 3e-4 rad of spin, 0.3 % of a
+// whirl period, 0.06 rad of the contact mode sqrt(k_w/m) = 3162 rad/s) changes the whirl and the
+// normal force by less than 2e-6 and 1e-5 relative (measured 6e-7 and < 1e-6).
+TEST(JeffcottContact, StepConvergence) {
+  const JeffcottRun fine = run_jeffcott(3.0, 1.0, 1e-5);
+  const JeffcottRun coarse = run_jeffcott(3.0, 1.0, 2e-5);
+  ASSERT_TRUE(fine.ok && coarse.ok);
+  EXPECT_NEAR(coarse.window.whirl_rate, fine.window.whirl_rate, 2e-6 * 150.0);
+  EXPECT_NEAR(coarse.window.mean_normal, fine.window.mean_normal, 1e-5 * 12.46);
 }
 
 // Case TDC-2b: rolling needs |omega_w| > omega_n, i.e. Omega > omega_n c / R = 2 rad/s. Started in
