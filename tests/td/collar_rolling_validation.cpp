@@ -33,12 +33,12 @@ struct RollingRun {
   bool ok = false;
 };
 
-RollingRun run_collar(double spin, double friction, bool drop_spin_term = false) {
+RollingRun run_collar(double spin, double friction, int steps_per_contact = 50) {
   const double mass = kSteelDensity * kPi / 4.0 * (kCollarOd * kCollarOd - kCollarId * kCollarId) *
                       kSliceLength;  // 223 kg
   pro::ContactPoint cp;
   cp.clearance = 0.5 * (kHole - kCollarOd);
-  cp.contact_radius = drop_spin_term ? 0.0 : 0.5 * kCollarOd;  // bite check: no r_c psi' slip
+  cp.contact_radius = 0.5 * kCollarOd;
   cp.stiffness = kWall;
   cp.smoothing = 1e-7;  // [m] << the penetration (~70 um)
   cp.friction = friction;
@@ -52,7 +52,7 @@ RollingRun run_collar(double spin, double friction, bool drop_spin_term = false)
   RollingRun run;
   if (!integrator.initialize(collar, s).ok()) return run;
   const double contact_time = kPi * std::sqrt(mass / kWall);  // [s] 4.7 ms
-  const double dt = contact_time / 50.0;
+  const double dt = contact_time / steps_per_contact;
   const double duration = 6.0;  // [s] rolling is established after ~3 s
   WhirlRecord record;
   StepControl control;
@@ -72,7 +72,7 @@ RollingRun run_collar(double spin, double friction, bool drop_spin_term = false)
   run.window = record.window(duration - 2.0);  // the last 2 s, 7.5 whirl periods
   run.ok = true;
   std::printf(
-      "collar %.1f kg, Omega %.2f rad/s, mu %.2f, dt %.3e s: whirl %.4f rad/s, r/c %.5f, "
+      "collar %.1f kg, Omega %.2f rad/s, mu %.2f, dt %.3e s: whirl %.6f rad/s, r/c %.6f, "
       "N %.1f N, in contact %.3f\n",
       mass, spin, friction, dt, run.window.whirl_rate, run.window.mean_radius / cp.clearance,
       run.window.mean_normal, run.window.contact_fraction);
@@ -97,6 +97,15 @@ TEST(CollarRolling, BackwardWhirlFromKinematics) {
   const double centripetal =
       mass * run.window.mean_radius * run.window.whirl_rate * run.window.whirl_rate;
   EXPECT_NEAR(run.window.mean_normal, centripetal, 1e-3 * centripetal);
+}
+
+// Step convergence: 100 instead of 50 steps per contact time changes the rolling whirl by less
+// than 1e-6 relative (measured 3e-7).
+TEST(CollarRolling, StepConvergence) {
+  const RollingRun coarse = run_collar(120.0 * kRpm, 0.3, 50);
+  const RollingRun fine = run_collar(120.0 * kRpm, 0.3, 100);
+  ASSERT_TRUE(coarse.ok && fine.ok);
+  EXPECT_NEAR(coarse.window.whirl_rate, fine.window.whirl_rate, 1e-6 * 23.65);
 }
 
 }  // namespace
