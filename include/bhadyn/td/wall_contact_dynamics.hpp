@@ -6,19 +6,22 @@
 // h x r = t). The string spins at psi' about +t (clockwise seen from above for psi' > 0).
 //
 // Normal: the C1 penalty of pro::contact_response (F_p n_hat with |F_p| = pro's normal_force)
-// plus contact damping c_c (n_hat . u') while in contact; the total normal force
-//   N = max(0, F_p + c_c n_hat . u')   (never pulling; N = 0 and all its derivatives 0 where
-//   clipped)
+// plus contact damping c_c a(p) (n_hat . u') while in contact, ramped in over the penalty's
+// smoothing length delta, a(p) = min(1, p / delta), so that N is continuous at first touch:
+//   N = max(0, F_p + c_c a(p) n_hat . u')  (never pulling: where clipped, N = 0 and so are all
+//   the derivatives)
 // acts on the string as -N n_hat.
 // Friction: Coulomb, regularised with tanh on the slip velocity of the contact point,
-//   s = (s_t, s_a) = (tau . u' + r_c psi', v3),  tau = t x n_hat = (-n2, n1),
+//   s = (s_t, s_a) = (tau . u' + r_c psi', u3'),  tau = t x n_hat = (-n2, n1),
 //   f = -mu N tanh(|s| / v_eps) s / |s|            (f = 0 at s = 0, smooth),
 // acting on the string as f_t tau + f_a t, with the moment about the string axis r_c f_t
 // (r_c n_hat x f_t tau). The eccentricity of pro::ContactPoint is held fixed in the hole frame
 // (it does not turn with the string) and does not add to the contact point's velocity.
 //
-// Output: the force ON the string and its exact tangents. A SecondOrderSystem, whose f is on the
-// left-hand side (M u'' + f = F), adds -force to f, -d_offset to K and -d_velocity to C.
+// Output: the load ON the string and its exact tangents. A SecondOrderSystem, whose f is on the
+// left-hand side (M u'' + f = F), adds -load to f, -d_offset to K and -d_velocity to C (rows
+// F_h, F_r, F_t, M_t to the node's u1, u2, u3, theta3 equations). The friction tangent is
+// unsymmetric.
 
 #include <Eigen/Core>
 
