@@ -45,12 +45,16 @@ DrillstringModel::DrillstringModel(pro::StaticsResult statics, const model::Stud
     : statics_(std::move(statics)), options_(options) {
   if (!statics_.report.ok())
     throw InputError("statics", "the 3D statics did not converge: " + statics_.report.message);
-  if (!options_.contact) statics_.model = statics_.model.with_penalty_cap(0.0);
+  validate(DynamicContactOptions{0.0, options_.slip_regularisation});
+  if (!(options_.contact_damping_ratio >= 0.0 && std::isfinite(options_.contact_damping_ratio)))
+    throw InputError("contact_damping_ratio", "must be finite and >= 0");
   fluid_ = study.fluid;
+  elastic_model_ = statics_.model.with_penalty_cap(0.0);
   pattern_ = statics_.model.tangent_assembler();
   build_mass();
   build_damping();
   build_imbalances(study);
+  build_contacts();
   external_ = restrict(statics_.model.external_load());
 }
 
@@ -168,6 +172,60 @@ void DrillstringModel::build_imbalances(const model::Study& study) {
     eccentric_.push_back({imb.node, imb.mass_eccentricity, imb.angle, imb.label});
 }
 
+void DrillstringModel::build_contacts() {
+  contacts_.clear();
+  contact_options_.clear();
+  if (!options_.contact) return;
+  const fem::SparseMatrix full = statics_.model.mass();
+  contacts_ = statics_.model.contact_points();
+  contact_options_.resize(contacts_.size());
+  for (int i = 0; i < static_cast<int>(contacts_.size()); ++i) {
+    pro::ContactPoint& cp = contacts_[i];
+    if (!options_.friction) cp.friction = 0.0;
+    double lumped = 0.0;  // u1 row sum over the u1 columns
+    for (fem::SparseMatrix::InnerIterator it(full, 6 * i + kU1); it; ++it)
+      if (it.row() % 6 == kU1) lumped += it.value();
+    contact_options_[i].slip_regularisation = options_.slip_regularisation;
+    contact_options_[i].damping =
+        contact_damping(cp.stiffness, std::max(lumped, 0.0), options_.contact_damping_ratio);
+  }
+}
+
+// Dynamic wall contact of every active point (td/wall_contact_dynamics.hpp): its load ON the
+// string goes to f with a minus sign, its derivatives to K (offset) and C (velocities, the spin
+// rate psi' = psi_top' + phi' of the node included).
+void DrillstringModel::add_wall_contact(const Eigen::VectorXd& full_u,
+                                        const Eigen::VectorXd& full_v, double top_speed,
+                                        bool with_tangent, ForceEvaluation& out, Triplets& kt,
+                                        Triplets& ct) const {
+  constexpr int kRows[4] = {kU1, kU1 + 1, 2, kTh3};  // F_h, F_r, F_t, M_t
+  for (int i = 0; i < static_cast<int>(contacts_.size()); ++i) {
+    const pro::ContactPoint& cp = contacts_[i];
+    if (!cp.active || cp.stiffness <= 0.0) continue;
+    ContactKinematics kin;
+    kin.offset = full_u.segment<2>(6 * i);
+    kin.velocity = full_v.segment<2>(6 * i);
+    kin.axial_velocity = full_v(6 * i + 2);
+    kin.spin_rate = top_speed + full_v(6 * i + kTh3);
+    const DynamicContactForce c = dynamic_contact_force(cp, kin, contact_options_[i]);
+    if (!c.in_contact()) continue;
+    int rows[4];
+    for (int k = 0; k < 4; ++k)
+      rows[k] = reduced_index(i, kRows[k]);
+    for (int k = 0; k < 4; ++k) {
+      if (rows[k] < 0) continue;
+      out.force(rows[k]) -= c.load(k);
+      if (!with_tangent) continue;
+      for (int j = 0; j < 2; ++j)
+        if (rows[j] >= 0 && c.d_offset(k, j) != 0.0)
+          kt.emplace_back(rows[k], rows[j], -c.d_offset(k, j));
+      for (int j = 0; j < 4; ++j)
+        if (rows[j] >= 0 && c.d_velocity(k, j) != 0.0)
+          ct.emplace_back(rows[k], rows[j], -c.d_velocity(k, j));
+    }
+  }
+}
+
 double DrillstringModel::contact_time() const {
   if (!options_.contact) return 0.0;
   const pro::StaticModel& m = statics_.model;
@@ -197,14 +255,13 @@ Eigen::VectorXd DrillstringModel::applied_load(double t) {
 
 bool DrillstringModel::internal_force(const Eigen::VectorXd& u, const Eigen::VectorXd& v, double t,
                                       bool with_tangent, ForceEvaluation& out) {
-  const pro::StaticModel& m = statics_.model;
   const Eigen::VectorXd full = expand(u);
   if (!full.allFinite() || !v.allFinite()) return false;
   pro::ModelEvaluation ev;
   if (with_tangent) {
-    ev = m.evaluate(full, 1.0, pattern_, false);
+    ev = elastic_model_.evaluate(full, 1.0, pattern_, false);
   } else {
-    ev = m.evaluate(full, 1.0, false, false);
+    ev = elastic_model_.evaluate(full, 1.0, false, false);
   }
   out.force = restrict(ev.residual) + external_;
   const double top_speed = options_.drive.speed(t);
@@ -216,6 +273,7 @@ bool DrillstringModel::internal_force(const Eigen::VectorXd& u, const Eigen::Vec
   Triplets ct;
   if (options_.gyroscopic) add_gyroscopic(u, v, top_speed, top_accel, with_tangent, out, kt, ct);
   add_imbalance(u, v, t, with_tangent, out, kt, ct);
+  if (!contacts_.empty()) add_wall_contact(full, expand(v), top_speed, with_tangent, out, kt, ct);
   if (!out.force.allFinite()) return false;
   if (!with_tangent) return true;
   const int n = size();

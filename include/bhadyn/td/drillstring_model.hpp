@@ -27,6 +27,7 @@
 #include "bhadyn/pro/forced_options.hpp"
 #include "bhadyn/pro/statics.hpp"
 #include "bhadyn/td/second_order_system.hpp"
+#include "bhadyn/td/wall_contact_dynamics.hpp"
 
 namespace bhadyn::td {
 
@@ -51,8 +52,13 @@ struct DrillstringModelOptions {
   TopDrive drive;
   bool gyroscopic = true;  // lumped polar-inertia gyroscopic moments
   bool imbalance = true;   // the case's model::Component::imbalances (as the forced response)
-  bool contact = true;     // penalty wall contact of the statics (false: contact forces off)
-  bool damping = true;     // the forced response's damping (pro::build_damping)
+  bool contact = true;     // wall contact at every node (false: contact forces off)
+  // Dynamic contact (td/wall_contact_dynamics.hpp) on the statics' contact points: contact
+  // damping c_c = 2 zeta_c sqrt(k_c m_node) and regularised Coulomb friction (mu of the points).
+  bool friction = true;
+  double contact_damping_ratio = 0.1;  // [-] zeta_c (kDefaultContactDampingRatio)
+  double slip_regularisation = 1e-4;   // [m/s] v_eps of the tanh friction law
+  bool damping = true;                 // the forced response's damping (pro::build_damping)
   // [rad/s] frequency at which the sqrt(omega) mud damping and a hysteretic loss factor are
   // turned into viscous coefficients; <= 0 = the operating speed (then 1 rad/s if that is 0).
   double damping_frequency = 0.0;
@@ -102,10 +108,14 @@ class DrillstringModel : public SecondOrderSystem {
   double max_contact_step() const;
 
  private:
+  using Triplets = std::vector<Eigen::Triplet<double>>;
   void build_mass();
   void build_damping();
   void build_imbalances(const model::Study& study);
-  using Triplets = std::vector<Eigen::Triplet<double>>;
+  void build_contacts();
+  void add_wall_contact(const Eigen::VectorXd& full_u, const Eigen::VectorXd& full_v,
+                        double top_speed, bool with_tangent, ForceEvaluation& out, Triplets& kt,
+                        Triplets& ct) const;
   void add_gyroscopic(const Eigen::VectorXd& u, const Eigen::VectorXd& v, double top_speed,
                       double top_accel, bool with_tangent, ForceEvaluation& out, Triplets& kt,
                       Triplets& ct) const;
@@ -116,7 +126,10 @@ class DrillstringModel : public SecondOrderSystem {
   DrillstringModelOptions options_;
   Eigen::SparseMatrix<double> mass_;  // [kg] reduced
   model::Fluid fluid_;
-  fem::PatternAssembler pattern_;                 // reduced tangent of the static model
+  pro::StaticModel elastic_model_;           // the static model without its contact (beams, loads)
+  std::vector<pro::ContactPoint> contacts_;  // per node, the statics' points
+  std::vector<DynamicContactOptions> contact_options_;  // per node
+  fem::PatternAssembler pattern_;                       // reduced tangent of the static model
   Eigen::SparseMatrix<double> damping_;           // [N.s/m] reduced, constant stationary viscous
   Eigen::SparseMatrix<double> internal_damping_;  // [N.s/m] reduced, rotating C_i
   Eigen::SparseMatrix<double> internal_circulation_;  // [N/m per rad/s] reduced C_i S
