@@ -1,10 +1,12 @@
 #include "bhadyn/model/study.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <sstream>
 #include <string>
 
+#include "bhadyn/model/bha.hpp"
 #include "bhadyn/model/error.hpp"
 #include "bhadyn/model/format.hpp"
 #include "bhadyn/model/trajectory.hpp"
@@ -121,6 +123,35 @@ std::vector<std::string> hole_gaps(const Wellbore& well, double bit_md) {
   return out;
 }
 
+bool valid_sensor_name(const std::string& name) {
+  return !name.empty() && std::all_of(name.begin(), name.end(), [](char ch) {
+    return std::isalnum(static_cast<unsigned char>(ch)) != 0 || ch == '_' || ch == '-' || ch == '.';
+  });
+}
+
+// Named sensors: a valid, unique name and a position on the laid-out string.
+void validate_sensors(const Study& study) {
+  const double length = layout_string(study.bha, study.drill_string, bit_depth(study)).total_length;
+  for (std::size_t i = 0; i < study.sensors.size(); ++i) {
+    const Sensor& s = study.sensors[i];
+    const std::string path = "sensors[" + std::to_string(i) + "]";
+    require(valid_sensor_name(s.name), path + ".name",
+            "sensor name \"" + s.name +
+                "\" must be non-empty and made of letters, digits, '_', '-' and '.'");
+    for (std::size_t j = 0; j < i; ++j) {
+      require(
+          study.sensors[j].name != s.name, path + ".name",
+          "sensor name \"" + s.name + "\" is already used by sensors[" + std::to_string(j) + "]");
+    }
+    require(std::isfinite(s.distance_from_bit) && s.distance_from_bit >= 0.0,
+            path + ".distance_from_bit", "distance from bit must not be negative");
+    std::ostringstream os;
+    os << "the sensor is " << s.distance_from_bit
+       << " m from the bit, beyond the top of the string (" << length << " m from the bit)";
+    require(s.distance_from_bit <= length + 1e-9, path + ".distance_from_bit", os.str());
+  }
+}
+
 }  // namespace
 
 double bit_depth(const Study& study) {
@@ -198,6 +229,7 @@ void validate(const Study& study) {
   };
   check_string(study.bha.components, "bha");
   check_string(study.drill_string.sections, "drill_string.sections");
+  validate_sensors(study);
 }
 
 std::vector<std::string> warnings(const Study& study) {
