@@ -24,6 +24,8 @@ include(BhadynLayer)
 # with public headers in include/bhadyn/<layer>/; a layer links only to the layers below it.
 bhadyn_add_layer(model DEPS Eigen3::Eigen)
 bhadyn_add_layer(io DEPS model nlohmann_json::nlohmann_json)
+# WITSML 1.4.1.1 import (pugixml) on top of io: it builds a case and writes it through io.
+bhadyn_add_layer(witsml DEPS io pugixml::pugixml)
 bhadyn_add_layer(analytic DEPS model)
 bhadyn_add_layer(fem DEPS model bhadyn::cholmod Eigen3::Eigen bhadyn::spectra)
 bhadyn_add_layer(basic DEPS analytic fem)

@@ -3,6 +3,8 @@
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(CLI11 2.1 REQUIRED)
+# WITSML import: pugixml (Debian 12: libpugixml-dev, ships a CMake config).
+find_package(pugixml 1.11 REQUIRED)
 find_package(PkgConfig REQUIRED)
 
 # SuiteSparse 5.12 (Debian 12) ships neither a CMake config nor a pkg-config file for CHOLMOD.

@@ -13,6 +13,8 @@ packages=(
   liblapacke-dev
   # file formats and CLI
   nlohmann-json3-dev libcli11-dev
+  # WITSML import (XML)
+  libpugixml-dev
   # rendering and GUI: OSMesa, OpenGL (+ Mesa's software DRI driver for the Xvfb window tests),
   # GLFW, Dear ImGui (+ stb for PNG), assimp, fonts
   libosmesa6-dev libgl-dev libgl1-mesa-dri libglfw3-dev libimgui-dev libstb-dev libassimp-dev
