@@ -37,8 +37,8 @@ int run_import_witsml(const ImportOptions& opts) {
   std::cout << "Mapped:\n";
   for (const std::string& m : data.mapped)
     std::cout << "  " << m << "\n";
-  std::cout << "Skipped (not used by bhadyn): " << (data.skipped.empty() ? "none" : "") << "\n";
-  for (const std::string& s : data.skipped)
+  std::cout << "Skipped (not used by bhadyn):" << (data.skipped.empty() ? " none" : "") << "\n";
+  for (const std::string& s : witsml::summarize_skipped(data.skipped))
     std::cout << "  " << s << "\n";
   for (const std::string& w : data.warnings)
     std::cerr << "warning: " << w << "\n";

@@ -56,7 +56,12 @@ std::string format_in(double v) {
   return s.str();
 }
 
+// The library entry of the same type whose OD, ID and blade ODs agree within kMatchTolerance;
+// among several, the one closest in length and (when the file gives it) weight per length, so a
+// 101 lbm/ft non-magnetic collar finds the NMDC rather than the steel collar of the same size.
 const io::LibraryEntry* library_match(const model::Component& c, const io::ToolLibrary& lib) {
+  const io::LibraryEntry* best = nullptr;
+  double best_score = 0.0;
   for (const io::LibraryEntry& e : lib.entries()) {
     const model::Component& l = e.component;
     if (l.type != c.type || std::abs(l.od - c.od) > kMatchTolerance ||
@@ -67,9 +72,17 @@ const io::LibraryEntry* library_match(const model::Component& c, const io::ToolL
     for (std::size_t i = 0; i < c.blades.size(); ++i) {
       blades_match = blades_match && std::abs(l.blades[i].od - c.blades[i].od) <= kMatchTolerance;
     }
-    if (blades_match) return &e;
+    if (!blades_match) continue;
+    double score = std::abs(l.length - c.length) / std::max(c.length, 1e-3);
+    if (c.mass_per_length && l.mass_per_length) {
+      score += std::abs(*l.mass_per_length - *c.mass_per_length) / *c.mass_per_length;
+    }
+    if (best == nullptr || score < best_score) {
+      best = &e;
+      best_score = score;
+    }
   }
-  return nullptr;
+  return best;
 }
 
 model::Component to_component(const TubularItem& item, const io::ToolLibrary& library,
@@ -85,6 +98,7 @@ model::Component to_component(const TubularItem& item, const io::ToolLibrary& li
   c.od = item.od;
   c.id = item.id;
   c.blades = item.blades;
+  c.mass_per_length = item.mass_per_length;
   if (c.type == ComponentType::kBit) {
     c.bit = model::BitSpec{};
     // WITSML gives the bit's size as its OD; a bhadyn bit has no blades of its own.
@@ -99,6 +113,7 @@ model::Component to_component(const TubularItem& item, const io::ToolLibrary& li
     c.length = measured.length;
     c.od = measured.od;
     c.id = measured.id;
+    if (measured.mass_per_length) c.mass_per_length = measured.mass_per_length;
     for (model::Blade& b : c.blades)
       b.position = std::min(b.position, c.length);
     data.mapped.push_back(item.path + " (" + item.type_name + ") -> library " + e->id);
@@ -107,7 +122,6 @@ model::Component to_component(const TubularItem& item, const io::ToolLibrary& li
                           std::string(model::component_type_name(c.type)) +
                           " defined in place (no library entry matches)");
   }
-  if (item.mass_per_length) c.mass_per_length = item.mass_per_length;
   c.name = item.description.empty() ? item.type_name + " " + format_in(item.od) : item.description;
   if (!item.grade.empty()) c.name += " (" + item.grade + ")";
   c.source = "WITSML " + item.path;
@@ -204,6 +218,38 @@ void build_operating(const WitsmlData& data, model::Study& study) {
 }
 
 }  // namespace
+
+std::vector<std::string> summarize_skipped(const std::vector<std::string>& paths) {
+  std::vector<std::string> keys;
+  std::vector<int> counts;
+  for (const std::string& p : paths) {
+    std::string key;
+    bool in_index = false;
+    for (char ch : p) {
+      if (ch == '[') {
+        in_index = true;
+        key += "[*";
+      } else if (ch == ']') {
+        in_index = false;
+        key += ']';
+      } else if (!in_index) {
+        key += ch;
+      }
+    }
+    const auto it = std::find(keys.begin(), keys.end(), key);
+    if (it == keys.end()) {
+      keys.push_back(key);
+      counts.push_back(1);
+    } else {
+      ++counts[static_cast<std::size_t>(it - keys.begin())];
+    }
+  }
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < keys.size(); ++i) {
+    out.push_back(counts[i] == 1 ? keys[i] : keys[i] + " (" + std::to_string(counts[i]) + "x)");
+  }
+  return out;
+}
 
 model::Study build_study(WitsmlData& data, const io::ToolLibrary& library) {
   if (data.tubular.empty()) {

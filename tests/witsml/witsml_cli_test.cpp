@@ -71,7 +71,8 @@ TEST_F(WitsmlCli, ImportedCaseChecksAndRunsCriticalSpeeds) {
   ASSERT_EQ(imp.rc, 0) << imp.out;
   EXPECT_THAT(imp.out, HasSubstr("-> library bit-pdc-8.5in-6b"));
   EXPECT_THAT(imp.out, HasSubstr("trajectory: 301 survey stations"));
-  EXPECT_THAT(imp.out, HasSubstr("trajectory/trajectoryStation[6]/vendorExt"));
+  EXPECT_THAT(imp.out, HasSubstr("trajectory/trajectoryStation[*]/vendorExt\n"));
+  EXPECT_THAT(imp.out, HasSubstr("tubular/tubularComponent[*]/connection (20x)"));
   EXPECT_THAT(imp.out, HasSubstr("19 BHA components, 1 drill-string sections, 301 survey stations, "
                                  "2 hole sections"));
   const CommandRun check = run("check " + out);

@@ -198,7 +198,10 @@ TEST(WitsmlCase, TwentyComponentBhaBitFirstWithLibraryMatches) {
   ASSERT_EQ(study.drill_string.sections.size(), 1u);
   EXPECT_EQ(study.bha.components[0].type, model::ComponentType::kBit);
   EXPECT_EQ(study.bha.components[0].library_id, "bit-pdc-8.5in-6b");
-  EXPECT_EQ(study.bha.components[1].library_id, "stab-ib-8.5in-6.75in-nb");
+  EXPECT_EQ(study.bha.components[1].library_id, "stab-ib-8.5in-6.75in-nb");      // 5.5 ft
+  EXPECT_EQ(study.bha.components[5].library_id, "stab-ib-8.5in-6.75in-string");  // 6 ft
+  EXPECT_EQ(study.bha.components[3].library_id, "nmdc-6.75in-2.8125in");         // 101 lbm/ft
+  EXPECT_EQ(study.bha.components[6].library_id, "dc-6.75in-2.8125in");
   EXPECT_EQ(study.bha.components[14].library_id, "jar-6.5in");
   EXPECT_EQ(study.drill_string.sections[0].library_id, "dp-5in-19.5");
   EXPECT_TRUE(study.drill_string.sections[0].tool_joint.has_value());  // from the catalogue

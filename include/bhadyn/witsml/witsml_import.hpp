@@ -69,4 +69,8 @@ void read_witsml_document(std::string_view xml, const std::string& file_label, W
 // InputError when the data cannot make a case (no survey, no tubular).
 model::Study build_study(WitsmlData& data, const io::ToolLibrary& library);
 
+// The skipped paths with indices folded ("tubular/tubularComponent[*]/connection (20x)"), in
+// first-seen order, for printing.
+std::vector<std::string> summarize_skipped(const std::vector<std::string>& paths);
+
 }  // namespace bhadyn::witsml
