@@ -113,6 +113,7 @@ model::Component to_component(const TubularItem& item, const io::ToolLibrary& li
     c.length = measured.length;
     c.od = measured.od;
     c.id = measured.id;
+    if (!measured.blades.empty()) c.blades = measured.blades;  // the file's blade data win
     if (measured.mass_per_length) c.mass_per_length = measured.mass_per_length;
     for (model::Blade& b : c.blades)
       b.position = std::min(b.position, c.length);

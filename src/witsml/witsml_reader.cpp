@@ -148,6 +148,9 @@ void read_trajectory(Element& t, WitsmlData& data) {
     st.md = s.required_measure("md", D::kLength);
     st.inclination = s.required_measure("incl", D::kAngle);
     st.azimuth = s.required_measure("azi", D::kAngle);
+    if (st.inclination < 0.0 || st.inclination > units::kPi) {
+      s.fail(s.sub("incl"), "expected an inclination between 0 and 180 dega");
+    }
     const std::optional<double> tvd = s.measure("tvd", D::kLength);
     s.measure("dls", D::kCurvature);  // checked for its uom; recomputed by minimum curvature
     data.survey_tvd.push_back(tvd.value_or(std::numeric_limits<double>::quiet_NaN()));

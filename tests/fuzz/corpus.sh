@@ -8,7 +8,8 @@
 #   case_file, tool_library: the file as is;
 #   survey_csv: one byte (odd: SI default units) + the CSV text;
 #   quantity: three bytes (dimension index, unit system, flavour) + the text;
-#   gui_script: the script as is.
+#   gui_script: the script as is;
+#   witsml: the XML document as is (seeds in tests/data/witsml/).
 set -euo pipefail
 target=${1:?usage: corpus.sh TARGET OUTDIR}
 out=${2:?usage: corpus.sh TARGET OUTDIR}
@@ -125,9 +126,22 @@ $v "; done
       done
     } | sort -u >"$dict"
     ;;
+  witsml)
+    copy_seeds '' s "$root"/tests/data/witsml/*.xml "${regressions[@]}"
+    {
+      # Element names and uom spellings the reader knows (src/witsml/*.cpp, the unit table).
+      grep -ohE '"[a-z][A-Za-z]+"' "$root"/src/witsml/*.cpp | tr -d '"' | sort -u |
+        while read -r e; do emit "<$e>"; emit "</$e>"; emit "<$e uom=\""; done
+      unit_names | while read -r u; do emit "uom=\"$u\""; done
+      for t in '<?xml version="1.0"?>' 'xmlns="http://www.witsml.org/schemas/1series"' \
+        'witsml:' '<![CDATA[' ']]>' '<!--' '-->' '&amp;' '&#x41;' '/>' 1e308 -0 nan; do
+        emit "$t"
+      done
+    } | sort -u >"$dict"
+    ;;
   *)
     echo "corpus.sh: unknown target '$target' (case_file, quantity, survey_csv, tool_library," \
-      "gui_script)" >&2
+      "gui_script, witsml)" >&2
     exit 2
     ;;
 esac

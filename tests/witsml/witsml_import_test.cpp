@@ -4,6 +4,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "bhadyn/io/atomic_file.hpp"
 #include "bhadyn/io/survey_csv.hpp"
 #include "bhadyn/model/error.hpp"
 #include "bhadyn/model/trajectory.hpp"
@@ -154,6 +155,14 @@ TEST(WitsmlErrors, MissingUomBadNumberMissingElement) {
   EXPECT_THAT(e.message(), HasSubstr("missing"));
 }
 
+TEST(WitsmlErrors, InclinationOutsideZeroTo180) {
+  const InputError e = read_error(
+      "<trajectorys><trajectory><trajectoryStation><md uom=\"m\">1</md><incl uom=\"dega\">181"
+      "</incl><azi uom=\"dega\">0</azi></trajectoryStation></trajectory></trajectorys>");
+  EXPECT_EQ(e.field(), "trajectory/trajectoryStation[1]/incl");
+  EXPECT_THAT(e.message(), HasSubstr("between 0 and 180"));
+}
+
 TEST(WitsmlErrors, NotXmlAndNotWitsml) {
   EXPECT_THAT(read_error("<trajectorys><trajectory>").message(), HasSubstr("not well-formed"));
   const InputError e = read_error("<wells><well/></wells>");
@@ -214,6 +223,28 @@ TEST(WitsmlCase, TwentyComponentBhaBitFirstWithLibraryMatches) {
   EXPECT_NEAR(study.operating.rotary_speed, 110 * 2 * 3.14159265358979323846 / 60, 1e-12);
   EXPECT_NEAR(study.operating.bit_depth, 9000 * 0.3048, 1e-9);
   EXPECT_TRUE(data.warnings.empty()) << data.warnings.front();
+}
+
+// The fuzz seeds (tests/data/witsml): prefixed namespace, blades placed by distBladeBot, a
+// rejected station left out, mixed force and flow units in bhaRun.
+TEST(WitsmlCase, SeedFilesImportWithTheFileBladeDataAndWithoutRejectedStations) {
+  WitsmlData data;
+  for (const char* f : {"trajectory.xml", "tubular.xml", "wbgeometry.xml", "bharun.xml"}) {
+    const std::string path = std::string(BHADYN_SOURCE_DIR) + "/tests/data/witsml/" + f;
+    read_witsml_document(io::read_file(path), path, data);
+  }
+  const model::Study study = build_study(data, source_library());
+  EXPECT_NO_THROW(model::validate(study));
+  EXPECT_EQ(study.wellbore.survey.size(), 5u);
+  EXPECT_THAT(data.skipped,
+              ::testing::Contains("trajectory/trajectoryStation[5] (statusTrajStation rejected)"));
+  const model::Component& stab = study.bha.components.at(1);
+  ASSERT_EQ(stab.blades.size(), 1u);
+  EXPECT_NEAR(stab.blades[0].position, (2.0 + 0.75) * 0.3048, 1e-12);  // distBladeBot + len/2
+  EXPECT_NEAR(stab.blades[0].length, 1.5 * 0.3048, 1e-12);
+  EXPECT_NEAR(stab.od, 6.75 * 0.0254, 1e-12);                       // 171.45 mm
+  EXPECT_NEAR(study.ranges.wob.from, 50e3, 1e-9);                   // 50 kN
+  EXPECT_NEAR(study.ranges.flow_rate.to, 1900 * 1e-3 / 60, 1e-15);  // L/min
 }
 
 TEST(WitsmlCase, PipeOnlyTubularImportsWithAWarning) {
