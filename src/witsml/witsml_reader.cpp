@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 #include <limits>
+#include <nlohmann/json.hpp>
 #include <pugixml.hpp>
 #include <set>
 
@@ -103,9 +104,18 @@ class Element {
     return *v;
   }
 
+  // Text that goes into the case (names, grades): must be UTF-8, as the case file is JSON.
   std::string text(std::string_view name) {
     used_.insert(std::string(name));
-    return text_of(child(node_, name));
+    std::string t = text_of(child(node_, name));
+    try {
+      (void)nlohmann::json(t).dump();
+    } catch (const nlohmann::json::type_error&) {
+      fail(sub(name),
+           "expected UTF-8 text (the document's encoding declaration is wrong or the "
+           "text is binary)");
+    }
+    return t;
   }
 
   void ignore(std::string_view name) { used_.insert(std::string(name)); }

@@ -163,6 +163,17 @@ TEST(WitsmlErrors, InclinationOutsideZeroTo180) {
   EXPECT_THAT(e.message(), HasSubstr("between 0 and 180"));
 }
 
+// Found by fuzz_witsml (tests/data/fuzz/witsml/found_invalid_utf8_name): a byte that is not
+// UTF-8 in a name reached the JSON writer of the case and threw there (exit 1, not 2).
+TEST(WitsmlErrors, TextThatIsNotUtf8IsAnInputError) {
+  const InputError e = read_error(
+      "<tubulars><tubular><name>8 \x97 BHA</name><tubularComponent><typeTubularComp>bit"
+      "</typeTubularComp><sequence>1</sequence><od uom=\"in\">8.5</od><len uom=\"ft\">1</len>"
+      "</tubularComponent></tubular></tubulars>");
+  EXPECT_EQ(e.field(), "tubular/name");
+  EXPECT_THAT(e.message(), HasSubstr("expected UTF-8 text"));
+}
+
 TEST(WitsmlErrors, NotXmlAndNotWitsml) {
   EXPECT_THAT(read_error("<trajectorys><trajectory>").message(), HasSubstr("not well-formed"));
   const InputError e = read_error("<wells><well/></wells>");
