@@ -50,3 +50,4 @@ endif()
 # Tools: CalculiX cross-check with its CTest test (after enable_testing()) and the FE benchmark.
 add_subdirectory(tools/ccx)
 add_subdirectory(tools/bench)
+add_subdirectory(tools/td-speed)

@@ -226,6 +226,25 @@ void DrillstringModel::add_wall_contact(const Eigen::VectorXd& full_u,
   }
 }
 
+bool DrillstringModel::contact_set_changed(const Eigen::VectorXd& u_before,
+                                           const Eigen::VectorXd& u_after) const {
+  if (!options_.contact) return false;
+  auto touching = [&](const Eigen::VectorXd& u, int i, int r1, int r2) {
+    ContactKinematics kin;
+    kin.offset = Eigen::Vector2d(r1 >= 0 ? u(r1) : 0.0, r2 >= 0 ? u(r2) : 0.0);
+    return dynamic_contact_force(contacts_[i], kin, contact_options_[i]).penetration > 0.0;
+  };
+  for (int i = 0; i < static_cast<int>(contacts_.size()); ++i) {
+    const pro::ContactPoint& cp = contacts_[i];
+    if (!cp.active || cp.stiffness <= 0.0) continue;
+    const int r1 = reduced_index(i, kU1);
+    const int r2 = reduced_index(i, kU1 + 1);
+    if (r1 < 0 && r2 < 0) continue;
+    if (touching(u_before, i, r1, r2) != touching(u_after, i, r1, r2)) return true;
+  }
+  return false;
+}
+
 double DrillstringModel::contact_time() const {
   if (!options_.contact) return 0.0;
   const pro::StaticModel& m = statics_.model;

@@ -194,15 +194,35 @@ SolveReport NewmarkIntegrator::advance(SecondOrderSystem& system, IntegratorStat
                                     << ", growth " << control.growth);
   if (current_step_ <= 0.0 || current_step_ > control.max_step) current_step_ = control.max_step;
   SolveReport summary;
+  IntegratorState before;  // the state before the step, to retake it at a contact event
   while (t_end - state.time > 1e-12 * std::max(1.0, std::abs(t_end))) {
     const double remaining = t_end - state.time;
     // Take the rest in one step when it is within 1 % of the current step.
     const double dt = remaining <= 1.01 * current_step_ ? remaining : current_step_;
+    const bool events = control.event_step > 0.0;
+    if (events) before = state;
     SolveReport report = step(system, state, dt);
+    if (report.ok() && events && system.contact_set_changed(before.u, state.u)) {
+      if (dt > control.event_step * (1.0 + 1e-9)) {
+        // A contact closed or opened inside a long step: retake it at the event step.
+        state = before;
+        ++statistics_.event_cuts;
+        quiet_count_ = 0;
+        current_step_ = std::max(control.event_step, control.min_step);
+        event_hold_ = control.event_hold_steps;
+        continue;
+      }
+      event_hold_ = control.event_hold_steps;
+      quiet_count_ = 0;
+    }
     if (report.ok()) {
       ++statistics_.accepted_steps;
       summary.last_residual = report.last_residual;
       if (observer) observer(state);
+      if (event_hold_ > 0) {
+        --event_hold_;
+        continue;
+      }
       if (++quiet_count_ >= control.quiet_steps && current_step_ < control.max_step) {
         current_step_ = std::min(control.max_step, current_step_ * control.growth);
         quiet_count_ = 0;

@@ -91,9 +91,15 @@ SimulationResult Simulation::run(const SimulationCallbacks& callbacks) {
     return res;
   }
   StepControl control;
-  control.max_step = std::min(options_.max_step, m.max_contact_step());
+  if (options_.event_step_control) {
+    control.max_step = options_.max_step;
+    if (m.max_contact_step() < control.max_step) control.event_step = m.max_contact_step();
+  } else {
+    control.max_step = std::min(options_.max_step, m.max_contact_step());
+  }
   control.min_step = std::min(options_.min_step, control.max_step);
   res.statistics.max_step = control.max_step;
+  res.statistics.event_step = control.event_step;
   res.statistics.contact_time = m.contact_time();
   res.statistics.dof_count = m.size();
 

@@ -45,6 +45,12 @@ class DiscInHole : public SecondOrderSystem {
     return out.force.allFinite();
   }
   Eigen::VectorXd applied_load(double) override { return Eigen::VectorXd::Zero(2); }
+  bool contact_set_changed(const Eigen::VectorXd& u_before,
+                           const Eigen::VectorXd& u_after) const override {
+    const Eigen::VectorXd rest = Eigen::VectorXd::Zero(2);
+    return (contact_at(u_before, rest).penetration > 0.0) !=
+           (contact_at(u_after, rest).penetration > 0.0);
+  }
 
   DynamicContactForce contact_at(const Eigen::VectorXd& u, const Eigen::VectorXd& v) const {
     ContactKinematics kin;

@@ -106,5 +106,68 @@ TEST(ContactImpact, DampedRestitutionOfTheClippedSpringDashpot) {
   }
 }
 
+// The event step control (StepControl::event_step, docs/validation.md "Time domain: event step
+// control", TDE-1): the integrator's own step is the contact time T_c (one step per contact), the
+// event step T_c / 20. The step that would carry the mass into the wall is retaken at T_c / 20,
+// the contact is crossed at that step, so the undamped restitution keeps the 0.05 % of TDC-4
+// over the phases of the approach, with far fewer steps than T_c / 20 everywhere.
+TEST(ContactImpact, EventStepControlResolvesTheImpactAt20StepsPerContact) {
+  pro::ContactPoint cp;
+  cp.clearance = kClearance;
+  cp.contact_radius = 0.05;
+  cp.stiffness = kWall;
+  cp.smoothing = 1e-9;
+  const double tc = kPi * std::sqrt(kMass / kWall);
+  StepControl control;
+  control.max_step = tc;
+  control.min_step = 1e-6 * tc;
+  control.event_step = tc / 20.0;
+  // From just off the far wall (offset -c + 0.1 mm) across the hole at v0, into the wall at +c and
+  // 4 T_c back: 2 c / v0 = 6.4 T_c of free flight before the impact.
+  const double t_end = (2.0 * kClearance - 1e-4) / kSpeed + 5.0 * tc;
+  const long capped_steps = std::lround(t_end / control.event_step);
+  double lowest = 2.0, highest = 0.0;
+  for (int phase = 0; phase < 10; ++phase) {
+    DiscInHole mass(kMass, 0.0, 0.0, cp, DynamicContactOptions{}, 0.0);
+    NewmarkIntegrator integrator(NewmarkScheme::average_acceleration());
+    IntegratorState s;
+    s.u = Eigen::Vector2d(-kClearance + 1e-4 + kSpeed * tc * phase / 10.0, 0.0);
+    s.v = Eigen::Vector2d(kSpeed, 0.0);
+    ASSERT_TRUE(integrator.initialize(mass, s).ok());
+    long contact_steps = 0, largest_contact_step_count = 0;
+    double largest_event_dt = 0.0;
+    Eigen::VectorXd previous = s.u;
+    double previous_time = s.time;
+    const SolveReport r =
+        integrator.advance(mass, s, t_end, control, [&](const IntegratorState& x) {
+          if (x.u[0] > kClearance) ++contact_steps;
+          if (mass.contact_set_changed(previous, x.u))
+            largest_event_dt = std::max(largest_event_dt, x.time - previous_time);
+          previous = x.u;
+          previous_time = x.time;
+        });
+    ASSERT_TRUE(r.ok()) << r.message;
+    largest_contact_step_count = contact_steps;
+    EXPECT_LT(s.u[0], kClearance);                       // back in free flight
+    EXPECT_GE(largest_contact_step_count, 19) << phase;  // T_c at T_c / 20: 19 or 20 steps inside
+    EXPECT_LE(largest_event_dt, control.event_step * (1.0 + 1e-9)) << phase;
+    // Fewer steps than the global cap (t_end at T_c / 20).
+    EXPECT_LT(2 * integrator.statistics().accepted_steps, capped_steps) << phase;
+    EXPECT_GE(integrator.statistics().event_cuts, 1) << phase;
+    const double e = -s.v[0] / kSpeed;
+    lowest = std::min(lowest, e);
+    highest = std::max(highest, e);
+    if (phase == 0)
+      std::printf(
+          "event step control: %ld steps (%ld event cuts, %ld in contact) vs %ld at T_c / "
+          "20 everywhere\n",
+          integrator.statistics().accepted_steps, integrator.statistics().event_cuts, contact_steps,
+          capped_steps);
+  }
+  std::printf("event step control, 10 phases: restitution %.6f .. %.6f\n", lowest, highest);
+  EXPECT_GE(lowest, 0.9995);
+  EXPECT_LE(highest, 1.0005);
+}
+
 }  // namespace
 }  // namespace bhadyn::td

@@ -55,12 +55,13 @@ TEST(StringModel, ZeroSpeedStaysAtTheStaticsSolution) {
   const SimulationResult r = sim.run(cb);
   ASSERT_TRUE(r.report.ok()) << r.report.message;
   std::cout << "[zero speed] " << contacts << " wall contacts, T_c " << r.statistics.contact_time
-            << " s, dt " << r.statistics.max_step << " s, "
-            << r.statistics.integrator.accepted_steps << " steps: max |u - u_static| " << worst
-            << " m, clearance " << clearance << " m\n";
+            << " s, dt " << r.statistics.max_step << " s (events " << r.statistics.event_step
+            << " s), " << r.statistics.integrator.accepted_steps << " steps: max |u - u_static| "
+            << worst << " m, clearance " << clearance << " m\n";
   EXPECT_GT(contacts, 0);
   EXPECT_NEAR(r.statistics.simulated_time, 1.0, 1e-12);
-  EXPECT_LE(r.statistics.max_step, r.statistics.contact_time / 20.0 * (1.0 + 1e-12));
+  // T_c / 20 at the contact events (StepControl::event_step), larger steps while none happen.
+  EXPECT_LE(r.statistics.event_step, r.statistics.contact_time / 20.0 * (1.0 + 1e-12));
   EXPECT_LT(worst, 1e-6 * clearance);
 }
 

@@ -77,6 +77,10 @@ class DrillstringModel : public SecondOrderSystem {
   bool internal_force(const Eigen::VectorXd& u, const Eigen::VectorXd& v, double t,
                       bool with_tangent, ForceEvaluation& out) override;
   Eigen::VectorXd applied_load(double t) override;
+  // A contact point's penalty engages or releases (penetration p > 0 of pro::contact_response)
+  // between the two states.
+  bool contact_set_changed(const Eigen::VectorXd& u_before,
+                           const Eigen::VectorXd& u_after) const override;
 
   // --- the model behind it ---
   const pro::StaticsResult& statics() const { return statics_; }
@@ -104,7 +108,8 @@ class DrillstringModel : public SecondOrderSystem {
   // [s] the contact time T_c = pi sqrt(m_node / k_c) of the stiffest contact (reference.md 7.6),
   // m_node the lumped lateral mass of its node; 0 without contacts (or contact off).
   double contact_time() const;
-  // [s] largest step for 20 steps per contact time (infinity when there is no contact).
+  // [s] step for 20 steps per contact time (infinity when there is no contact): the global cap,
+  // or the event step of the step control (td::StepControl::event_step).
   double max_contact_step() const;
 
  private:

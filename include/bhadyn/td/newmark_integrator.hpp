@@ -40,11 +40,17 @@ struct NewtonOptions {
 
 // Adaptive step: start at max_step; halve on Newton failure; double again (up to max_step)
 // after quiet_steps consecutive accepted steps; a step below min_step is a failure status.
+// Contact events (event_step > 0): a converged step longer than event_step across which the
+// system's contact set changes (SecondOrderSystem::contact_set_changed) is rejected and retaken
+// with event_step; the step then stays at most event_step for event_hold_steps accepted steps
+// after the last event (one contact time at 20 steps per T_c), and grows again when quiet.
 struct StepControl {
-  double max_step = 1e-3;  // [s] nominal (largest) step
-  double min_step = 1e-9;  // [s] smallest step before the run is reported as failed
-  int quiet_steps = 4;     // accepted steps in a row before the step grows
-  double growth = 2.0;     // [-] growth factor after quiet steps
+  double max_step = 1e-3;     // [s] nominal (largest) step
+  double min_step = 1e-9;     // [s] smallest step before the run is reported as failed
+  int quiet_steps = 4;        // accepted steps in a row before the step grows
+  double growth = 2.0;        // [-] growth factor after quiet steps
+  double event_step = 0.0;    // [s] step at contact events (T_c / 20); 0 = no event control
+  int event_hold_steps = 20;  // accepted steps at <= event_step after the last contact event
 };
 
 struct IntegratorStatistics {
@@ -53,6 +59,7 @@ struct IntegratorStatistics {
   long newton_iterations = 0;  // over accepted and rejected steps
   long factorizations = 0;
   long force_evaluations = 0;
+  long event_cuts = 0;  // converged steps retaken at the event step (a contact closed or opened)
 };
 
 class NewmarkIntegrator {
@@ -94,6 +101,7 @@ class NewmarkIntegrator {
   double factor_step_ = 0.0;   // [s] dt the kept factorisation was built for (0: none)
   double current_step_ = 0.0;  // [s]
   int quiet_count_ = 0;
+  int event_hold_ = 0;  // accepted steps left at <= event_step
   IntegratorStatistics statistics_;
 };
 

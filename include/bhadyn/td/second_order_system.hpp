@@ -29,6 +29,15 @@ class SecondOrderSystem {
                               bool with_tangent, ForceEvaluation& out) = 0;
   // [N] applied load F(t), size n.
   virtual Eigen::VectorXd applied_load(double t) = 0;
+  // Contact events for the step control (NewmarkIntegrator::advance, StepControl::event_step):
+  // true when some contact closes or opens between the states u_before and u_after. Systems
+  // without contact keep the default.
+  virtual bool contact_set_changed(const Eigen::VectorXd& u_before,
+                                   const Eigen::VectorXd& u_after) const {
+    (void)u_before;
+    (void)u_after;
+    return false;
+  }
 };
 
 }  // namespace bhadyn::td

@@ -21,7 +21,10 @@ struct SimulationOptions {
   double operating_speed = -1.0;  // [rad/s] top-drive speed; < 0 = the case's operating rpm
   double ramp_time = 2.0;         // [s] linear speed ramp from 0
   double wob = -1.0;              // [N] weight on bit; < 0 = the case's operating WOB
-  double max_step = 1e-3;         // [s] largest step (also capped at T_c / 20 in contact)
+  double max_step = 1e-3;         // [s] largest step
+  // true: T_c / 20 only around contact events (StepControl::event_step); false: every step
+  // capped at T_c / 20 of the stiffest contact (the step control before the event control).
+  bool event_step_control = true;
   double min_step = 1e-9;         // [s] smallest step before the run fails
   double output_interval = 1e-2;  // [s] sampling of the observer (0 = every accepted step)
   NewmarkScheme scheme = NewmarkScheme::generalized_alpha(0.9);
@@ -69,6 +72,7 @@ struct SimulationStatistics {
   double statics_seconds = 0.0;   // [s]
   double real_time_factor = 0.0;  // [-]
   double max_step = 0.0;          // [s] used (after the contact-time cap)
+  double event_step = 0.0;        // [s] step at contact events (0: no event control)
   double contact_time = 0.0;      // [s] T_c (0 without contact)
   long samples = 0;
   int dof_count = 0;  // free DOFs
