@@ -33,8 +33,21 @@ SolveReport TangentFactor::factorize(const Eigen::SparseMatrix<double>& a) {
       general_factor_ = std::make_unique<Eigen::SparseLU<Eigen::SparseMatrix<double>>>();
     Eigen::SparseMatrix<double> compressed = a;
     compressed.makeCompressed();
-    general_factor_->compute(compressed);
+    const int outer = static_cast<int>(compressed.outerSize());
+    const int nonzeros = static_cast<int>(compressed.nonZeros());
+    const bool same_pattern =
+        static_cast<int>(pattern_outer_.size()) == outer + 1 &&
+        static_cast<int>(pattern_inner_.size()) == nonzeros &&
+        std::equal(pattern_outer_.begin(), pattern_outer_.end(), compressed.outerIndexPtr()) &&
+        std::equal(pattern_inner_.begin(), pattern_inner_.end(), compressed.innerIndexPtr());
+    if (!same_pattern) {
+      general_factor_->analyzePattern(compressed);
+      pattern_outer_.assign(compressed.outerIndexPtr(), compressed.outerIndexPtr() + outer + 1);
+      pattern_inner_.assign(compressed.innerIndexPtr(), compressed.innerIndexPtr() + nonzeros);
+    }
+    general_factor_->factorize(compressed);
     if (general_factor_->info() != Eigen::Success) {
+      pattern_outer_.clear();  // analyse afresh next time
       report.status = SolveStatus::kSingular;
       report.message = "SparseLU failed on the unsymmetric effective tangent: " +
                        general_factor_->lastErrorMessage();

@@ -7,6 +7,7 @@
 #include <Eigen/SparseCore>
 #include <Eigen/SparseLU>
 #include <memory>
+#include <vector>
 
 #include "bhadyn/fem/sparse_factor.hpp"
 #include "bhadyn/model/status.hpp"
@@ -16,7 +17,8 @@ namespace bhadyn::td {
 class TangentFactor {
  public:
   // Factorises A (square). Symmetric to 1e-13 of its largest entry: fem::SparseFactor (kAuto);
-  // otherwise SparseLU. Returns ok() or kSingular with a message.
+  // otherwise SparseLU, whose symbolic analysis (COLAMD ordering, elimination tree) is kept and
+  // reused while A's sparsity pattern repeats. Returns ok() or kSingular with a message.
   SolveReport factorize(const Eigen::SparseMatrix<double>& a);
   bool ok() const { return ok_; }
   bool is_symmetric() const { return symmetric_; }
@@ -26,6 +28,7 @@ class TangentFactor {
  private:
   fem::SparseFactor symmetric_factor_;
   std::unique_ptr<Eigen::SparseLU<Eigen::SparseMatrix<double>>> general_factor_;
+  std::vector<int> pattern_outer_, pattern_inner_;  // the pattern the kept analysis is for
   bool ok_ = false;
   bool symmetric_ = true;
 };
