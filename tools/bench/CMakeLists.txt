@@ -7,7 +7,7 @@ bhadyn_warnings(bhadyn_bench_fem)
 # Hand-run benchmark of the forced response: a 200-point rpm sweep of a 120 m BHA
 # (docs/theory/forced.md, target under 1 s).
 add_executable(bhadyn_bench_forced bench_forced.cpp)
-target_link_libraries(bhadyn_bench_forced PRIVATE bhadyn::pro)
+target_link_libraries(bhadyn_bench_forced PRIVATE bhadyn::pro bhadyn::report)
 target_include_directories(bhadyn_bench_forced PRIVATE ${PROJECT_SOURCE_DIR}/tests/pro)
 bhadyn_warnings(bhadyn_bench_forced)
 

@@ -12,6 +12,7 @@
 
 #include "bhadyn/model/units.hpp"
 #include "bhadyn/pro/forced_response.hpp"
+#include "bhadyn/report/forced_report.hpp"
 #include "forced_fixtures.hpp"
 
 namespace bhadyn {
@@ -73,7 +74,7 @@ int main() {
       "point; assembly + factorisation + solve %.3f s); CPU time of the whole forced step "
       "(damping, setup, sweep) %.3f s; %s\n",
       r.statics.model.mesh().node_count(), r.free_dofs, r.factorizations, r.sweep_seconds,
-      1e3 * r.sweep_seconds / 200.0, r.solve_seconds, cpu, r.summary().c_str());
+      1e3 * r.sweep_seconds / 200.0, r.solve_seconds, cpu, report::forced_summary(r, units::UnitSystem::kSi).c_str());
   // Sums over the sweep to 15 digits: two solvers give the same numbers within round-off.
   double moment_sum = 0.0, displacement_sum = 0.0;
   for (const pro::ForcedPoint& p : r.points) {
