@@ -15,7 +15,7 @@ bhadyn_cli_test(cli.check.missing_file 2 ARGS check ${bhadyn_cli_data}/does_not_
 # Survey: 1000 ft vertical, then 3 deg/100 ft to 30 deg: the build radius is 1909.86 ft, so the
 # end of the build is at TVD 1000 + R sin 30 = 1954.93 ft and 180.93 ft north and east.
 bhadyn_cli_test(cli.survey.csv 0 ARGS survey ${bhadyn_cli_data}/cli_survey.csv
-                STDOUT "2000.000 +30.000 +45.000 +1954.930 +180.929 +180.929 +3.000")
+                STDOUT "2000.000 +30.000 +45.000 +1954.930 +180.93 +180.93 +3.000")
 bhadyn_cli_test(cli.survey.json 0 ARGS survey ${bhadyn_cli_data}/cli_survey.csv --json -
                 STDOUT "\"stations\".*\"dls_deg_per_30m\": 2.95.*\"tvd_m\": 595\\.86")
 bhadyn_cli_test(cli.survey.case_file 0 ARGS survey ${bhadyn_cli_data}/cli_small_case.json
@@ -39,12 +39,12 @@ set_tests_properties(cli.lateral_map.forced_equals_forced_map PROPERTIES LABELS 
 bhadyn_cli_test(cli.lateral_map.forced_text 0 ARGS lateral-map
                 ${PROJECT_SOURCE_DIR}/examples/motor-6.75in-near-vertical.json --forced
                 --rpm 60:120:60 --wob 40:80:40
-                STDOUT "forced map \\(string rpm x wob\\): ok, 2 x 2 cells.*Max dynamic bending moment \\[ft.lbf\\], rows WOB \\[klbf\\], columns string rpm")
+                STDOUT "forced map: outside the model's validity: the linear response is an upper bound in every cell.*String rpm x wob: 2 x 2 cells.*Max dynamic bending moment \\[ft.lbf\\], rows WOB \\[klbf\\], columns string rpm")
 bhadyn_cli_test(cli.lateral_map.forced_csv 0 ARGS lateral-map
                 ${PROJECT_SOURCE_DIR}/examples/motor-6.75in-near-vertical.json --forced
                 --rpm 60:120:60 --wob 40:80:40 --csv ${CMAKE_CURRENT_BINARY_DIR}/forced_map_cli_csv
                 FILES ${CMAKE_CURRENT_BINARY_DIR}/forced_map_cli_csv/forced_map.csv
-                      "WOB \\[klbf\\],String speed \\[rpm\\],Max dyn. bending moment \\[ft.lbf\\].*8\\.99[0-9]*,60\\.0+,[0-9.]+,[0-9.]+,[a-z]+.*17\\.98[0-9]*,120\\.0+,")
+                      "WOB \\[klbf\\],String speed \\[rpm\\],Max dyn. bending moment \\[ft.lbf\\].*8\\.99[0-9]*,60(\\.0+)?,[0-9.]+,[0-9.]+,[a-z]+.*17\\.98[0-9]*,120(\\.0+)?,")
 bhadyn_cli_test(cli.lateral_map.forced_option_alone 2 ARGS lateral-map
                 ${PROJECT_SOURCE_DIR}/examples/motor-6.75in-near-vertical.json --threshold 3
                 STDERR "--threshold requires --forced")

@@ -8,7 +8,7 @@ set(bhadyn_basic_data ${CMAKE_CURRENT_SOURCE_DIR}/basic/data)
 # 124 m rotary BHA, WOB 15 klbf, top pinned at 406 ft, no foundation (set in the file): first
 # lateral pair 0.1129 Hz (span above the top stabilizer), one row for the two planes.
 bhadyn_cli_test(cli.critical_speeds.rotary 0 ARGS critical-speeds ${bhadyn_basic_data}/rotary_bha_120m.json
-                STDOUT "Lateral supports at 0 ft 4.000 ft 25.00 ft 123.0 ft 406.0 ft.*Status: ok.*1,2 +0\\.1129[0-9]* +lateral +both \\(x2\\).*Critical rotary speeds.*Avoid bands \\(rpm\\):.*Coverage \\([0-9]+ modes.*complete up to 300.0 rpm for 1x.*Operating speed 120.0 rpm: INSIDE an avoid band")
+                STDOUT "Lateral supports at 0 ft 4 ft 25 ft 123 ft 406 ft.*Status: ok.*1,2 +0\\.113 +lateral +both \\(x2\\).*Critical rotary speeds.*Avoid bands \\(rpm\\):.*Coverage \\([0-9]+ modes.*complete up to 300 rpm for 1x.*Operating speed 120 rpm: INSIDE an avoid band")
 # Coverage in JSON; pairs marked; the verdict, mode 1 (0.1129 Hz, both planes) and its 1x critical
 # speed 60 f = 6.775 rpm pinned.
 bhadyn_cli_test(cli.critical_speeds.coverage_json 0 ARGS critical-speeds ${bhadyn_basic_data}/rotary_bha_120m.json --json -
@@ -19,7 +19,7 @@ bhadyn_cli_test(cli.critical_speeds.coverage_json 0 ARGS critical-speeds ${bhady
                      critical_speeds.0.excitation = 1x critical_speeds.0.rpm 6.771 6.778)
 # A tiny mode cap: the operating speed is NOT CHECKED, never "outside the avoid bands".
 bhadyn_cli_test(cli.critical_speeds.not_checked 0 ARGS critical-speeds ${bhadyn_basic_data}/rotary_bha_120m.json --modes 4 --max-modes 4
-                STDOUT "INCOMPLETE: mode cap reached.*Operating speed 120.0 rpm: NOT CHECKED, modes cover only up to [0-9.]+ rpm \\(1x\\)")
+                STDOUT "INCOMPLETE: mode cap reached.*Operating speed 120 rpm: NOT CHECKED, modes cover only up to [0-9.]+ rpm \\(1x\\)")
 bhadyn_cli_test(cli.critical_speeds.json 0 ARGS critical-speeds ${bhadyn_basic_data}/rotary_bha_120m.json --json -
                 STDOUT "\"avoid_bands_rpm\": \\[.*\"critical_speeds\": \\[.*\"excitation\": \"1x\".*\"modes\": \\[.*\"frequency_hz\": 0\\.1129.*\"kind\": \"lateral\".*\"shape\": {.*\"status\": \"ok\"")
 bhadyn_cli_test(cli.critical_speeds.si 0 ARGS critical-speeds ${bhadyn_basic_data}/rotary_bha_120m.json --units si --modes 4
@@ -28,9 +28,9 @@ bhadyn_cli_test(cli.critical_speeds.si 0 ARGS critical-speeds ${bhadyn_basic_dat
 # foundation (foundation off and the whole 146 ft BHA set in the file: status unstable, exit 3,
 # the WOB in the display units); with it (automatic above 5 deg, or forced) the modes are found.
 bhadyn_cli_test(cli.critical_speeds.buckled 3 ARGS critical-speeds ${bhadyn_basic_data}/motor_30deg_no_foundation.json
-                STDERR "unstable \\(buckled: 2 negative eigenvalue\\(s\\) at WOB 25.00 klbf")
+                STDERR "unstable \\(buckled: 2 negative eigenvalue\\(s\\) at WOB 25 klbf")
 bhadyn_cli_test(cli.critical_speeds.foundation 0 ARGS critical-speeds ${bhadyn_cli_data}/cli_small_case.json --gravity-foundation
-                STDOUT "gravity foundation q/r.*Mud motor: 145.0 rpm, 7 rotor lobes.*motor nutation.*Operating speed 80.00 rpm: INSIDE an avoid band")
+                STDOUT "gravity foundation q/r.*Mud motor: 145 rpm, 7 rotor lobes.*motor nutation.*Operating speed 80 rpm: INSIDE an avoid band")
 bhadyn_cli_test(cli.critical_speeds.foundation_json 0 ARGS critical-speeds ${bhadyn_cli_data}/cli_small_case.json --gravity-foundation --json -
                 JSON status = ok model.gravity_foundation = ON operating_verdict = in_band
                      modes.0.frequency_hz 1.5403 1.5419)

@@ -1,8 +1,9 @@
 // table_check TABLE.tsv CRITICAL_SPEEDS.json: the critical-speed table the GUI drew (written by a
 // UI script's `dump-table "Critical rotary speeds" PATH`) against `bhadyn critical-speeds CASE
 // --json`: the same rows, mode numbers equal, and each critical rpm, band and frequency equal to
-// the JSON value as rounded to the 4 significant digits the table shows (|shown - json| <= half a
-// unit of the 4th digit). Exit 0 when all hold, 1 with the first difference otherwise.
+// the JSON value as rounded to the decimals the table shows (|shown - json| <= half a unit of the
+// last shown decimal: the tables keep one number of decimals per column, model/format.hpp).
+// Exit 0 when all hold, 1 with the first difference otherwise.
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -17,10 +18,11 @@ using bhadyn::test_support::read_tsv;
 
 namespace {
 
-// Half a unit of the 4th significant digit of v.
-double rounding(double v) {
-  if (v == 0.0) return 0.0;
-  return 0.5 * std::pow(10.0, std::floor(std::log10(std::abs(v))) - 3.0) * (1.0 + 1e-9);
+// Half a unit of the last decimal of the shown text ("25.2": 0.05, "300": 0.5).
+double rounding(const std::string& shown) {
+  const std::size_t dot = shown.find('.');
+  const int decimals = dot == std::string::npos ? 0 : static_cast<int>(shown.size() - dot - 1);
+  return 0.5 * std::pow(10.0, -decimals) * (1.0 + 1e-9);
 }
 
 }  // namespace
@@ -60,8 +62,9 @@ int main(int argc, char** argv) {
                                              {c_hi, j["band_rpm"][1].get<double>()},
                                              {c_hz, j["frequency_hz"].get<double>()}};
     for (const auto& [c, want] : checks) {
-      const double shown = std::stod(r[static_cast<std::size_t>(c)]);
-      if (std::abs(shown - want) > rounding(want)) {
+      const std::string& text = r[static_cast<std::size_t>(c)];
+      const double shown = std::stod(text);
+      if (std::abs(shown - want) > rounding(text)) {
         std::fprintf(stderr, "row %zu, %s: shown %s, JSON %.9g\n", i + 1,
                      rows[0][static_cast<std::size_t>(c)].c_str(),
                      r[static_cast<std::size_t>(c)].c_str(), want);

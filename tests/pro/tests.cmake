@@ -23,7 +23,7 @@ bhadyn_cli_test(cli.statics.csv 0 ARGS statics ${_pro_example} --csv ${CMAKE_CUR
                 FILES ${CMAKE_CURRENT_BINARY_DIR}/pro_csv/statics_bit.csv
                       "Side force HS \\[klbf\\].*-0\\.029[0-9]*,"
                       ${CMAKE_CURRENT_BINARY_DIR}/pro_csv/statics_nodes.csv
-                      "Distance from bit \\[ft\\],MD \\[ft\\].*0,8500\\.0000,")
+                      "Distance from bit \\[ft\\],MD \\[ft\\].*0,8500,")
 bhadyn_cli_test(cli.modal.json 0 ARGS modal ${_pro_example} --json - ENV ${_pro_env}
                 # Regression pin (not validation; the 3D modal is validated against CalculiX in
                 # tools/ccx): 0.17477 Hz since the contacts are held by their k -> inf limit

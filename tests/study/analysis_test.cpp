@@ -27,8 +27,15 @@ model::Study example(const std::string& name) {
 
 // The main example with the map grids cut down (3 WOB rows, 9 string speeds), as the render
 // catalogue test does: the maps' rows repeat the statics and sweep tested elsewhere.
+// The rotary pendulum with a mass imbalance on its second component (the example itself has no
+// excitation, and forced / forced-map then stop at once: issue 16).
+model::Study with_imbalance(model::Study s) {
+  s.bha.components.at(1).imbalances.push_back({0.05, 0.0, 0.5});  // 0.05 kg.m at 0.5 m
+  return s;
+}
+
 model::Study small_example() {
-  model::Study s = example("rotary-pendulum-12in.json");
+  model::Study s = with_imbalance(example("rotary-pendulum-12in.json"));
   s.analysis.lateral_map.wob = model::Range{0.0, 100.0 * units::kKilonewton, 2};
   s.analysis.forced.rpm = model::Range{40.0 * units::kRpm, 200.0 * units::kRpm, 8};
   return s;
@@ -192,7 +199,7 @@ TEST(StudyRegistry, OptionsGivenAreTheOptionsUsed) {
 // The forced map of 12 rows x 41 speeds takes a minute; Cancel pressed during row 2 stops it at
 // the start of row 3.
 TEST(StudyRegistry, CancelStopsTheForcedMapBetweenRows) {
-  model::Study s = example("rotary-pendulum-12in.json");
+  model::Study s = with_imbalance(example("rotary-pendulum-12in.json"));
   s.analysis.lateral_map.wob = model::Range{0.0, 110.0 * units::kKilonewton, 11};
   s.analysis.forced.rpm = model::Range{40.0 * units::kRpm, 200.0 * units::kRpm, 40};
   Progress progress;
