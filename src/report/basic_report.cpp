@@ -43,13 +43,11 @@ std::string status_line(const SolveReport& r) {
 }
 
 std::string force_text(double n, units::UnitSystem system) {
-  const units::UnitDef& u = units::default_unit(Dimension::kForce, system);
-  return format_number(units::to_unit(n, u), 4) + " " + std::string(u.name);
+  return format_quantity(n, Dimension::kForce, system, units::Flavour::kDefault, 4);
 }
 
 std::string length_text(double m, units::UnitSystem system) {
-  const units::UnitDef& u = units::default_unit(Dimension::kLength, system, units::Flavour::kDepth);
-  return format_number(units::to_unit(m, u), 4) + " " + std::string(u.name);
+  return format_quantity(m, Dimension::kLength, system, units::Flavour::kDepth, 4);
 }
 
 std::string rpm_text(double n) {

@@ -29,19 +29,8 @@ fs::path temp_dir(const std::string& name) {
 
 // 20 m of 8 in collar in a vertical hole: a small static model to hang the sensors on.
 pro::StaticsResult small_statics() {
-  model::Study s;
+  model::Study s = test_support::vertical_collar_study(20.0, 40e3);
   s.name = "writer test";
-  s.bha.components = {test_support::collar_8in(20.0)};
-  s.drill_string.extend_to_surface = false;
-  s.wellbore.survey = {{0.0, 0.0, 0.0}, {3000.0, 0.0, 0.0}};
-  model::HoleSection h;
-  h.md_top = 0.0;
-  h.md_bottom = 1e5;
-  h.diameter = 12.25 * units::kInch;
-  s.wellbore.hole_sections = {h};
-  s.fluid.density = 1200.0;
-  s.operating.bit_depth = 3000.0;
-  s.operating.wob = 40e3;
   pro::StaticsOptions o = pro::StaticsOptions::from_study(s);
   o.model_length = 20.0;
   pro::StaticsResult r = pro::analyse_statics(s, o);

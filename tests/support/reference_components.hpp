@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "bhadyn/model/study.hpp"
+#include "bhadyn/model/units.hpp"
 
 namespace bhadyn::test_support {
 
@@ -39,6 +40,25 @@ inline model::Component pipe_5in_with_joints(double length) {
   c.name = "5 in DP with NC50 joints";
   c.tool_joint = model::ToolJoint{0.168275, 0.06985, 0.4572, 9.4488};
   return c;
+}
+
+// A length of 8 in collar alone in a vertical 12 1/4 in hole, bit at 3000 m MD, mud 1200 kg/m3,
+// at a given WOB and torque on bit: the small static model the sensor and output tests use.
+inline model::Study vertical_collar_study(double length, double wob, double torque_on_bit = 0.0) {
+  model::Study s;
+  s.bha.components = {collar_8in(length)};
+  s.drill_string.extend_to_surface = false;
+  s.wellbore.survey = {{0.0, 0.0, 0.0}, {3000.0, 0.0, 0.0}};
+  model::HoleSection h;
+  h.md_top = 0.0;
+  h.md_bottom = 1e5;
+  h.diameter = 12.25 * units::kInch;
+  s.wellbore.hole_sections = {h};
+  s.fluid.density = 1200.0;
+  s.operating.bit_depth = 3000.0;
+  s.operating.wob = wob;
+  s.operating.torque_on_bit = torque_on_bit;
+  return s;
 }
 
 }  // namespace bhadyn::test_support

@@ -21,20 +21,8 @@ using fem::global_dof;
 
 // 30 m of 8 in collar in a vertical 12 1/4 in hole, mud 1200 kg/m3, WOB 50 kN, torque 5 kN.m.
 model::Study vertical_collar() {
-  model::Study s;
+  model::Study s = test_support::vertical_collar_study(30.0, 50e3, 5e3);
   s.name = "vertical collar";
-  s.bha.components = {test_support::collar_8in(30.0)};
-  s.drill_string.extend_to_surface = false;
-  s.wellbore.survey = {{0.0, 0.0, 0.0}, {3000.0, 0.0, 0.0}};
-  model::HoleSection h;
-  h.md_top = 0.0;
-  h.md_bottom = 1e5;
-  h.diameter = 12.25 * units::kInch;
-  s.wellbore.hole_sections = {h};
-  s.fluid.density = 1200.0;
-  s.operating.bit_depth = 3000.0;
-  s.operating.wob = 50e3;
-  s.operating.torque_on_bit = 5e3;
   return s;
 }
 
