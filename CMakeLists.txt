@@ -33,8 +33,10 @@ bhadyn_add_layer(pro DEPS basic fem bhadyn::lapacke)
 bhadyn_add_layer(td DEPS pro fem)
 bhadyn_add_layer(study DEPS io analytic basic pro td)
 bhadyn_add_layer(report DEPS io analytic basic pro td nlohmann_json::nlohmann_json)
+# The BHA in the hole as a triangle-mesh scene, exported through assimp (glb, obj, stl, ply).
+bhadyn_add_layer(scene DEPS pro assimp::assimp)
 if(BHADYN_BUILD_GUI)
-  bhadyn_add_layer(render DEPS study report bhadyn::imgui bhadyn::osmesa bhadyn::stb assimp::assimp)
+  bhadyn_add_layer(render DEPS study report scene bhadyn::imgui bhadyn::osmesa bhadyn::stb)
   bhadyn_add_layer(gui DEPS render study bhadyn::glfw)
 endif()
 

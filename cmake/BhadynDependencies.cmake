@@ -19,8 +19,11 @@ find_path(SPECTRA_INCLUDE_DIR Spectra/SymGEigsShiftSolver.h REQUIRED)
 add_library(bhadyn::spectra INTERFACE IMPORTED)
 target_include_directories(bhadyn::spectra INTERFACE ${SPECTRA_INCLUDE_DIR})
 
+# assimp (Debian 12: libassimp-dev, ships a CMake config): the 3D scene export of the scene layer,
+# which builds without the GUI.
+find_package(assimp REQUIRED)
+
 if(BHADYN_BUILD_GUI)
-  find_package(assimp REQUIRED)
   pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
   pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
   pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
