@@ -59,7 +59,7 @@ const char* assimp_format_id(ExportFormat f) {
     case ExportFormat::kStl:
       return "stlb";
     case ExportFormat::kPly:
-      return "plyb";
+      return "ply";
   }
   return "";
 }

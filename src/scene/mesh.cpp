@@ -11,7 +11,7 @@ namespace bhadyn::scene {
 const char* material_name(MaterialKind m) {
   switch (m) {
     case MaterialKind::kString:
-      return "string steel";
+      return "steel";
     case MaterialKind::kHole:
       return "wellbore";
     case MaterialKind::kContact:

@@ -36,4 +36,20 @@ inline int inconsistent_edges(const std::vector<std::array<int, 3>>& triangles) 
   return bad;
 }
 
+// Directed edges a -> b used a different number of times than b -> a: zero for any union of
+// closed, consistently oriented solids, also when two solids share a face (as the coincident end
+// rings of two touching components do once all meshes are one, in STL and PLY).
+inline int unbalanced_edges(const std::vector<std::array<int, 3>>& triangles) {
+  std::map<std::pair<int, int>, int> count;
+  for (const auto& t : triangles)
+    for (int k = 0; k < 3; ++k)
+      ++count[{t[k], t[(k + 1) % 3]}];
+  int bad = 0;
+  for (const auto& [edge, n] : count) {
+    const auto back = count.find({edge.second, edge.first});
+    bad += back == count.end() || back->second != n ? 1 : 0;
+  }
+  return bad;
+}
+
 }  // namespace bhadyn::test_scene

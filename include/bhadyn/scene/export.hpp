@@ -5,10 +5,12 @@
 //        "frame k" on every string mesh (no animation channel: assimp 5.2 writes none for
 //        morph weights; a viewer steps the weights). The root node turns north-east-down into
 //        glTF's y-up frame (x east, y up, z south);
-//   obj  Wavefront OBJ + MTL (one object per mesh, materials with the fixed colours; no vertex
-//        colours, no frames: frame 0);
+//   obj  Wavefront OBJ + MTL (one group per mesh named like the glb node and part, the vertex
+//        colours as the common "v x y z r g b" extension, materials with the fixed colours;
+//        frame 0);
 //   stl  binary STL (all meshes, no colours, frame 0);
-//   ply  binary PLY (all meshes in one, vertex colours, frame 0).
+//   ply  ASCII PLY (all meshes in one, vertex colours, frame 0; assimp 5.2's binary PLY writer
+//        writes more bytes per vertex than its header declares when there are colours).
 // Vertex coordinates are metres relative to Scene::origin (float32 in every format), north,
 // east, down. A save never damages an existing file: the files are written into a temporary
 // folder next to the target and renamed over it.

@@ -23,7 +23,7 @@ struct Rgba {
 
 // What a mesh is drawn with (one material each in the exported files).
 enum class MaterialKind { kString, kHole, kContact };
-const char* material_name(MaterialKind m);  // "string steel", "wellbore", "contact"
+const char* material_name(MaterialKind m);  // "steel", "wellbore", "contact" (no spaces: MTL)
 
 struct TriangleMesh {
   std::string name;
