@@ -100,9 +100,10 @@ Scene assemble(const fem::Mesh& mesh, const pro::WellGeometry& geometry, const m
   }
   if (!hole.meshes.empty()) scene.nodes.push_back(std::move(hole));
   if (statics != nullptr) {
-    for (detail::ContactMarker& c : detail::contact_markers(*statics)) {
-      scene.nodes.push_back(SceneNode{c.name, {static_cast<int>(scene.meshes.size())}});
-      scene.meshes.push_back(std::move(c.mesh));
+    TriangleMesh contacts = detail::contact_markers(*statics);
+    if (contacts.vertex_count() > 0) {
+      scene.nodes.push_back(SceneNode{contacts.name, {static_cast<int>(scene.meshes.size())}});
+      scene.meshes.push_back(std::move(contacts));
     }
   }
   if (!geometry.nodes.empty()) scene.origin = geometry.nodes.front().position;

@@ -195,28 +195,33 @@ std::vector<TriangleMesh> hole_solids(const fem::Mesh& mesh, const model::Study&
   return out;
 }
 
-std::vector<ContactMarker> contact_markers(const pro::StaticsResult& statics) {
-  std::vector<ContactMarker> out;
+TriangleMesh contact_markers(const pro::StaticsResult& statics) {
+  TriangleMesh out;
   double largest = 0.0;
-  for (const pro::StaticsContact& c : statics.contacts)
+  const pro::StaticsContact* strongest = nullptr;
+  for (const pro::StaticsContact& c : statics.contacts) {
+    if (c.force > largest) strongest = &c;
     largest = std::max(largest, c.force);
+  }
   const pro::WellGeometry& g = statics.model.geometry();
   const fem::Mesh& mesh = statics.model.mesh();
   for (const pro::StaticsContact& c : statics.contacts) {
     const pro::NodeFrame& f = g.nodes[c.node];
     const double hole_radius = 0.5 * mesh.nodes[c.node].hole_diameter;  // [m]
-    if (hole_radius <= 0.0) continue;
     const Eigen::Vector3d towards =
         unit_or(c.force_hs * f.frame.col(0) + c.force_rs * f.frame.col(1), -f.frame.col(0));
     const double size = (0.15 + 0.35 * (largest > 0.0 ? c.force / largest : 0.0)) * hole_radius;
-    char name[160];
-    std::snprintf(name, sizeof name, "contact: %s, %s, %.3f m from bit, %.1f N", c.where.c_str(),
-                  c.component.c_str(), c.distance_from_bit, c.force);
-    ContactMarker m{name, octahedron(f.position + hole_radius * towards, size, kContactColour)};
-    m.mesh.name = name;
-    m.mesh.material = MaterialKind::kContact;
-    out.push_back(std::move(m));
+    out.append(octahedron(f.position + hole_radius * towards, size, kContactColour));
   }
+  if (strongest != nullptr) {
+    char name[200];
+    std::snprintf(name, sizeof name,
+                  "contacts: %zu on the wall, largest %.1f N (%s, %s, %.3f m from bit)",
+                  statics.contacts.size(), largest, strongest->where.c_str(),
+                  strongest->component.c_str(), strongest->distance_from_bit);
+    out.name = name;
+  }
+  out.material = MaterialKind::kContact;
   return out;
 }
 

@@ -38,10 +38,9 @@ std::vector<ComponentSolids> string_solids(const fem::Mesh& mesh, const Pose& po
 std::vector<TriangleMesh> hole_solids(const fem::Mesh& mesh, const model::Study& study,
                                       int segments);
 
-struct ContactMarker {
-  std::string name;
-  TriangleMesh mesh;
-};
-std::vector<ContactMarker> contact_markers(const pro::StaticsResult& statics);
+// Every static contact's marker in one mesh (six vertices each, in the order of
+// StaticsResult::contacts; one mesh keeps assimp's glb writer fast), named with the count and
+// the largest force. Empty when there is no contact.
+TriangleMesh contact_markers(const pro::StaticsResult& statics);
 
 }  // namespace bhadyn::scene::detail

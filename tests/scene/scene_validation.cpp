@@ -132,20 +132,28 @@ TEST(SceneValidation, ContactMarkersSitOnTheWallTowardsTheForce) {
   ASSERT_TRUE(r.report.ok());
   ASSERT_FALSE(r.contacts.empty());
   const scene::Scene s = scene::statics_scene(r, test_scene::build_well_study(), {});
-  int markers = 0;
-  for (const auto& m : s.meshes) {
-    if (m.material != scene::MaterialKind::kContact) continue;
-    const pro::StaticsContact& c = r.contacts[markers++];
+  const scene::TriangleMesh* markers = nullptr;
+  for (const auto& m : s.meshes)
+    markers = m.material == scene::MaterialKind::kContact ? &m : markers;
+  ASSERT_NE(markers, nullptr);
+  ASSERT_EQ(markers->vertex_count(), 6 * static_cast<int>(r.contacts.size()));
+  EXPECT_EQ(test_scene::open_edges(markers->triangles), 0);
+  double largest = 0.0, largest_size = 0.0;
+  for (std::size_t k = 0; k < r.contacts.size(); ++k) {
+    const pro::StaticsContact& c = r.contacts[k];
     const pro::NodeFrame& f = r.model.geometry().nodes[c.node];
     Eigen::Vector3d centre = Eigen::Vector3d::Zero();
-    for (const auto& v : m.vertices)
-      centre += v / 6.0;
+    for (int v = 0; v < 6; ++v)
+      centre += markers->vertices[6 * k + v] / 6.0;
     const Eigen::Vector3d offset = centre - f.position;
     EXPECT_NEAR(offset.norm(), 0.5 * test_scene::kHoleDiameter, 1e-9);
     const Eigen::Vector3d force = c.force_hs * f.frame.col(0) + c.force_rs * f.frame.col(1);
     EXPECT_GT(offset.normalized().dot(force.normalized()), 1.0 - 1e-12);
+    const double size = (markers->vertices[6 * k] - centre).norm();  // [m] circumradius
+    if (c.force > largest) largest_size = size;
+    largest = std::max(largest, c.force);
   }
-  EXPECT_EQ(markers, static_cast<int>(r.contacts.size()));
+  EXPECT_NEAR(largest_size, 0.5 * 0.5 * test_scene::kHoleDiameter, 1e-9);  // 0.5 x hole radius
 }
 
 TEST(SceneValidation, ModeFramesAreTheModeShapeAboutTheStaticState) {

@@ -24,7 +24,8 @@
 //  - wellbore: one closed translucent cylinder (the hole volume) per hole section over the
 //    modelled MD range, rings at the mesh nodes' MDs on the minimum-curvature axis;
 //  - contacts: an octahedron at the wall point of each static contact (hole axis + hole radius
-//    towards the force on the wall), circumradius (0.15 + 0.35 F / F_max) x hole radius.
+//    towards the force on the wall), circumradius (0.15 + 0.35 F / F_max) x hole radius, all in
+//    one mesh (six vertices per contact, in the order of StaticsResult::contacts).
 
 #include <Eigen/Core>
 #include <string>
@@ -56,7 +57,7 @@ struct SceneOptions {
 };
 
 struct SceneNode {
-  std::string name;  // "03 stabilizer: 8 7/16 in string stabilizer", "wellbore", "contact ..."
+  std::string name;  // "03 stabilizer: 8 7/16 in string stabilizer", "wellbore", "contacts: ..."
   std::vector<int> meshes;
 };
 
