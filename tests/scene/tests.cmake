@@ -39,9 +39,13 @@ bhadyn_cli_test(cli.export3d.nothing_excites 2 ARGS export-3d ${_scene_example} 
 bhadyn_cli_test(cli.export3d.obj 0 ARGS export-3d ${_scene_example} --state statics
                 --exaggeration 20 --colour side-force -o ${_scene_out}/statics.obj --json -
                 ENV ${_scene_env}
-                JSON format = obj frames 1 1 vertices 46142 46142 triangles 91048 91048
-                FILES ${_scene_out}/statics.mtl "newmtl wellbore" ${_scene_out}/statics.obj
-                "mtllib statics.mtl")
+                JSON format = obj frames 1 1 vertices 46142 46142 triangles 91048 91048)
+# (FILES in a test of its own: expect_run.cmake's FILE_CHECKS loop reuses the JSON loop's `last`.)
+bhadyn_cli_test(cli.export3d.obj_files 0 ARGS export-3d ${_scene_example} --state undeformed
+                -o ${_scene_out}/undeformed.obj ENV ${_scene_env}
+                STDOUT "wrote .*undeformed.mtl.*wrote .*undeformed.obj"
+                FILES ${_scene_out}/undeformed.mtl "newmtl wellbore" ${_scene_out}/undeformed.obj
+                "mtllib undeformed.mtl")
 
 # The second reader: the glb parsed with python's json and struct (tests/scene/read_glb.py)
 # against the export's own summary: a still (statics) and an animated mode (12 morph targets).
