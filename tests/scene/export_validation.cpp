@@ -14,6 +14,8 @@
 #include <map>
 #include <tuple>
 
+#include <unistd.h>  // getpid
+
 #include "bhadyn/model/error.hpp"
 #include "bhadyn/scene/export.hpp"
 #include "mesh_checks.hpp"
@@ -43,7 +45,9 @@ Point stored(const Eigen::Vector3d& v, const Eigen::Vector3d& origin) {
 }
 
 std::filesystem::path scratch(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / "bhadyn_scene_tests";
+  // One folder per process: ctest -j and other checkouts on the machine run these at once.
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("bhadyn_scene_tests_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   return dir / name;
 }

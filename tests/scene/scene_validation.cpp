@@ -14,6 +14,7 @@
 #include "bhadyn/fem/dof.hpp"
 #include "bhadyn/io/case_file.hpp"
 #include "bhadyn/model/error.hpp"
+#include "bhadyn/model/units.hpp"
 #include "bhadyn/scene/scene.hpp"
 #include "mesh_checks.hpp"
 #include "scene_fixtures.hpp"
@@ -213,4 +214,38 @@ TEST(SceneValidation, UndeformedStringLiesOnTheHoleAxis) {
   // One scene node per component, then the wellbore; no contacts without a solution.
   EXPECT_EQ(s.nodes.size(), model.mesh().components.size() + 1);
   EXPECT_EQ(s.nodes.back().name, "wellbore");
+}
+
+TEST(SceneValidation, ForcedFramesAreTheHarmonicOrbitAboutTheStaticState) {
+  const model::Study study = io::load_study(std::filesystem::path(BHADYN_SOURCE_DIR) / "examples" /
+                                            "motor-6.75in-near-vertical.json");
+  pro::ForcedOptions fo = pro::ForcedOptions::from_study(study);
+  fo.rpm = model::Range{120.0 * units::kRpm, 120.0 * units::kRpm, 0};
+  fo.keep_profiles = true;
+  const pro::ForcedResult f = pro::analyse_forced(study, fo);
+  ASSERT_TRUE(f.report.ok()) << f.report.message;
+  ASSERT_EQ(f.points.size(), 1u);
+  scene::SceneOptions o;
+  o.frame_count = 6;
+  o.exaggeration = 30.0;
+  const scene::Scene s = scene::forced_scene(f, study, o);
+  ASSERT_EQ(s.frame_count(), 6);
+  double worst = 0.0, largest = 0.0;
+  for (int k = 0; k < 6; ++k) {
+    const double phase = 2.0 * std::numbers::pi * k / 6.0;
+    for (std::size_t i = 0; i < f.points[0].nodes.size(); ++i) {
+      const pro::ForcedNode& n = f.points[0].nodes[i];
+      const pro::NodeFrame& fr = f.statics.model.geometry().nodes[i];
+      const Eigen::Vector3d orbit =
+          n.displacement_hs_amplitude * std::cos(phase - n.displacement_hs_phase) *
+              fr.frame.col(0) +
+          n.displacement_rs_amplitude * std::cos(phase - n.displacement_rs_phase) * fr.frame.col(1);
+      const Eigen::Vector3d expected =
+          solver_node(f.statics, static_cast<int>(i), 30.0) + 30.0 * orbit;
+      worst = std::max(worst, (s.centreline[k][i] - expected).norm());
+      largest = std::max(largest, orbit.norm());
+    }
+  }
+  EXPECT_GT(largest, 1e-6);  // the bend excites a visible orbit
+  EXPECT_LT(worst, 1e-9);
 }

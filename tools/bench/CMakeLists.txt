@@ -17,3 +17,10 @@ add_executable(bhadyn_bench_simulate bench_simulate.cpp)
 target_link_libraries(bhadyn_bench_simulate PRIVATE bhadyn::study bhadyn::io)
 target_compile_definitions(bhadyn_bench_simulate PRIVATE BHADYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 bhadyn_warnings(bhadyn_bench_simulate)
+
+# Hand-run benchmark of the 3D export: the ERD example to 4000 m with every tool joint, statics,
+# scene and .glb (docs/performance.md, target scene + export under 1 s).
+add_executable(bhadyn_bench_export3d bench_export3d.cpp)
+target_link_libraries(bhadyn_bench_export3d PRIVATE bhadyn::scene bhadyn::io)
+target_compile_definitions(bhadyn_bench_export3d PRIVATE BHADYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+bhadyn_warnings(bhadyn_bench_export3d)
