@@ -1,6 +1,6 @@
 #pragma once
 // The BHA in the hole as a triangle-mesh scene, built from results (issue 18; the geometry
-// choices are in docs/theory/statics.md, "3D scene"). Coordinates: metres, north, east, TVD
+// choices are in docs/theory/scene.md). Coordinates: metres, north, east, TVD
 // (down), the frame of model::Trajectory.
 //
 // Geometry:
