@@ -46,6 +46,14 @@ bhadyn_cli_test(cli.export3d.obj_files 0 ARGS export-3d ${_scene_example} --stat
                 STDOUT "wrote .*undeformed.mtl.*wrote .*undeformed.obj"
                 FILES ${_scene_out}/undeformed.mtl "newmtl wellbore" ${_scene_out}/undeformed.obj
                 "mtllib undeformed.mtl")
+bhadyn_cli_test(cli.export3d.forced_ply 0 ARGS export-3d
+                ${PROJECT_SOURCE_DIR}/examples/motor-6.75in-near-vertical.json --state forced 120
+                --exaggeration 50 --colour stress -o ${_scene_out}/forced.ply ENV ${_scene_env}
+                STDOUT "wrote .*forced.ply.*12 frame\\(s\\).*state: forced response at 120 rpm.*radial exaggeration: 50 x.*colour: stress amplitude"
+                FILES ${_scene_out}/forced.ply "^ply\nformat ascii 1.0")
+bhadyn_cli_test(cli.export3d.undeformed_stl 0 ARGS export-3d ${_scene_example} --state undeformed
+                --format stl -o ${_scene_out}/undeformed.bin ENV ${_scene_env}
+                STDOUT "wrote .*undeformed.bin.*state: undeformed")
 
 # The second reader: the glb parsed with python's json and struct (tests/scene/read_glb.py)
 # against the export's own summary: a still (statics) and an animated mode (12 morph targets).
