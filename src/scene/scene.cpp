@@ -2,11 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <numbers>
 
 #include "bhadyn/fem/dof.hpp"
 #include "bhadyn/model/error.hpp"
+#include "bhadyn/model/format.hpp"
 #include "bhadyn/model/units.hpp"
 #include "scene_string.hpp"
 
@@ -54,11 +54,8 @@ Eigen::Vector3d displaced_axis(const pro::NodeFrame& frame, const Eigen::VectorX
 
 namespace {
 
-std::string number(double v, const char* unit) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.6g ", v);
-  return text + std::string(unit);
-}
+using units::format_number;
+using units::format_quantity;
 
 struct Frames {
   std::vector<Eigen::VectorXd> states;  // one per frame
@@ -100,7 +97,7 @@ Scene assemble(const fem::Mesh& mesh, const pro::WellGeometry& geometry, const m
   }
   if (!hole.meshes.empty()) scene.nodes.push_back(std::move(hole));
   if (statics != nullptr) {
-    TriangleMesh contacts = detail::contact_markers(*statics);
+    TriangleMesh contacts = detail::contact_markers(*statics, study.units);
     if (contacts.vertex_count() > 0) {
       scene.nodes.push_back(SceneNode{contacts.name, {static_cast<int>(scene.meshes.size())}});
       scene.meshes.push_back(std::move(contacts));
@@ -108,15 +105,20 @@ Scene assemble(const fem::Mesh& mesh, const pro::WellGeometry& geometry, const m
   }
   if (!geometry.nodes.empty()) scene.origin = geometry.nodes.front().position;
   scene.metadata.emplace_back("case", study.name);
-  scene.metadata.emplace_back("radial exaggeration", number(options.exaggeration,
-                                                            "x lateral displacement from the hole "
-                                                            "axis (axial and diameters true)"));
-  char origin[160];
-  std::snprintf(origin, sizeof origin,
-                "N %.3f m, E %.3f m, TVD %.3f m (hole axis at the bit); vertices relative to it, "
-                "x north, y east, z down",
-                scene.origin.x(), scene.origin.y(), scene.origin.z());
-  scene.metadata.emplace_back("origin", origin);
+  scene.metadata.emplace_back("radial exaggeration",
+                              format_number(options.exaggeration, 6) +
+                                  " x lateral displacement from the hole axis (axial and "
+                                  "diameters true)");
+  // Metres whatever the case's units: the vertex coordinates are metres from this point.
+  const auto metres = [](double v) {
+    return format_quantity(v, units::Dimension::kLength, units::UnitSystem::kSi,
+                           units::Flavour::kDefault, 8);
+  };
+  scene.metadata.emplace_back("origin", "N " + metres(scene.origin.x()) + ", E " +
+                                            metres(scene.origin.y()) + ", TVD " +
+                                            metres(scene.origin.z()) +
+                                            " (hole axis at the bit); vertices relative to it in "
+                                            "m, x north, y east, z down");
   if (animated)
     scene.metadata.emplace_back("frames", std::to_string(per_frame.size()) +
                                               " over one period, frame k at phase 2 pi k / " +
@@ -132,9 +134,10 @@ double largest_abs(const std::vector<double>& v) {
 }
 
 void add_colour_metadata(Scene& scene, const std::string& what, const std::vector<double>& values,
-                         const char* unit) {
-  scene.metadata.emplace_back("colour", what + ", viridis from 0 (purple) to " +
-                                            number(largest_abs(values), unit) + " (yellow)");
+                         units::Dimension dimension, units::UnitSystem system) {
+  scene.metadata.emplace_back(
+      "colour", what + ", viridis from 0 (purple) to " +
+                    format_quantity(largest_abs(values), dimension, system) + " (yellow)");
 }
 
 std::vector<double> statics_values(const pro::StaticsResult& r, ColourField f) {
@@ -147,8 +150,10 @@ std::vector<double> statics_values(const pro::StaticsResult& r, ColourField f) {
   return v;
 }
 
-const char* field_unit(ColourField f) {
-  return f == ColourField::kBendingMoment ? "N.m" : f == ColourField::kSideForce ? "N" : "Pa";
+units::Dimension field_dimension(ColourField f) {
+  return f == ColourField::kBendingMoment ? units::Dimension::kMoment
+         : f == ColourField::kSideForce   ? units::Dimension::kForce
+                                          : units::Dimension::kPressure;
 }
 
 }  // namespace
@@ -170,7 +175,7 @@ Scene statics_scene(const pro::StaticsResult& statics, const model::Study& study
       assemble(statics.model.mesh(), statics.model.geometry(), study, frames, &statics, options);
   s.metadata.insert(s.metadata.begin(), {"state", "3D statics"});
   add_colour_metadata(s, colour_field_name(options.colour), frames.node_values,
-                      field_unit(options.colour));
+                      field_dimension(options.colour), study.units);
   return s;
 }
 
@@ -202,12 +207,13 @@ Scene mode_scene(const pro::ModalResult& modal, int mode_number, const model::St
     frames.states.push_back(st.state + scale * std::cos(phase) * mode.vector);
   }
   Scene s = assemble(mesh, st.model.geometry(), study, frames, &st, options);
-  char what[160];
-  std::snprintf(what, sizeof what, "mode %d, %.4g Hz, %s, about the 3D static state", mode_number,
-                mode.frequency_hz, mode_kind_name(mode.kind));
-  s.metadata.insert(s.metadata.begin(), {"state", what});
+  s.metadata.insert(
+      s.metadata.begin(),
+      {"state", "mode " + std::to_string(mode_number) + ", " + format_number(mode.frequency_hz, 4) +
+                    " Hz, " + mode_kind_name(mode.kind) + ", about the 3D static state"});
   s.metadata.emplace_back("mode amplitude",
-                          number(amplitude, "m largest lateral displacement (smallest clearance)"));
+                          format_quantity(amplitude, units::Dimension::kLength, study.units) +
+                              " largest lateral displacement (the smallest clearance)");
   s.metadata.emplace_back("colour",
                           "lateral amplitude of the mode, viridis from 0 (purple) to "
                           "its largest (yellow)");
@@ -243,12 +249,12 @@ Scene forced_scene(const pro::ForcedResult& forced, const model::Study& study,
     frames.states.push_back(std::move(u));
   }
   Scene s = assemble(mesh, st.model.geometry(), study, frames, &st, options);
-  char what[160];
-  std::snprintf(what, sizeof what, "forced response at %.6g rpm (dominant harmonic case)",
-                point.string_speed / units::kRpm);
-  s.metadata.insert(s.metadata.begin(), {"state", what});
+  s.metadata.insert(
+      s.metadata.begin(),
+      {"state", "forced response at " + format_number(point.string_speed / units::kRpm, 6) +
+                    " rpm (dominant harmonic case)"});
   add_colour_metadata(s, std::string(colour_field_name(options.colour)) + " amplitude",
-                      frames.node_values, field_unit(options.colour));
+                      frames.node_values, field_dimension(options.colour), study.units);
   return s;
 }
 

@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "bhadyn/fem/dof.hpp"
+#include "bhadyn/model/format.hpp"
 #include "bhadyn/model/trajectory.hpp"
 #include "bhadyn/scene/colour_map.hpp"
 #include "bhadyn/scene/scene.hpp"
@@ -195,7 +196,7 @@ std::vector<TriangleMesh> hole_solids(const fem::Mesh& mesh, const model::Study&
   return out;
 }
 
-TriangleMesh contact_markers(const pro::StaticsResult& statics) {
+TriangleMesh contact_markers(const pro::StaticsResult& statics, units::UnitSystem system) {
   TriangleMesh out;
   double largest = 0.0;
   const pro::StaticsContact* strongest = nullptr;
@@ -214,12 +215,12 @@ TriangleMesh contact_markers(const pro::StaticsResult& statics) {
     out.append(octahedron(f.position + hole_radius * towards, size, kContactColour));
   }
   if (strongest != nullptr) {
-    char name[200];
-    std::snprintf(name, sizeof name,
-                  "contacts: %zu on the wall, largest %.1f N (%s, %s, %.3f m from bit)",
-                  statics.contacts.size(), largest, strongest->where.c_str(),
-                  strongest->component.c_str(), strongest->distance_from_bit);
-    out.name = name;
+    out.name =
+        "contacts: " + std::to_string(statics.contacts.size()) + " on the wall, largest " +
+        units::format_quantity(largest, units::Dimension::kForce, system) + " (" +
+        strongest->where + ", " + strongest->component + ", " +
+        units::format_quantity(strongest->distance_from_bit, units::Dimension::kLength, system) +
+        " from bit)";
   }
   out.material = MaterialKind::kContact;
   return out;

@@ -8,6 +8,7 @@
 
 #include "bhadyn/fem/mesh.hpp"
 #include "bhadyn/model/study.hpp"
+#include "bhadyn/model/units.hpp"
 #include "bhadyn/pro/statics.hpp"
 #include "bhadyn/pro/well_geometry.hpp"
 #include "bhadyn/scene/mesh.hpp"
@@ -41,6 +42,6 @@ std::vector<TriangleMesh> hole_solids(const fem::Mesh& mesh, const model::Study&
 // Every static contact's marker in one mesh (six vertices each, in the order of
 // StaticsResult::contacts; one mesh keeps assimp's glb writer fast), named with the count and
 // the largest force. Empty when there is no contact.
-TriangleMesh contact_markers(const pro::StaticsResult& statics);
+TriangleMesh contact_markers(const pro::StaticsResult& statics, units::UnitSystem system);
 
 }  // namespace bhadyn::scene::detail
