@@ -86,6 +86,7 @@ scene::Scene build(const Export3dCli& cli, const model::Study& study, const scen
     pro::ForcedOptions fo = pro::ForcedOptions::from_study(study);
     fo.rpm = model::Range{rpm * units::kRpm, rpm * units::kRpm, 0};
     fo.keep_profiles = true;
+    if (cli.to_surface) fo.statics.model_length = -1.0;
     if (pro::forced_excitations(study, fo).empty())
       throw InputError("--state", std::string("forced: ") + pro::kNothingExcites);
     const study::Result r = study::run("forced", study, fo);
