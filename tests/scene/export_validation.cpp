@@ -177,6 +177,38 @@ INSTANTIATE_TEST_SUITE_P(Formats, SceneExport,
                                          scene::ExportFormat::kStl, scene::ExportFormat::kPly),
                          [](const auto& p) { return scene::export_format_name(p.param); });
 
+TEST(SceneExportGlb, ReimportedWellboreBoundingBoxIsTheClosedForm) {
+  // The same closed form as SceneValidation.HoleBoundingBox..., read back from the file: float32
+  // coordinates relative to the origin (the bit, about 350 m north and 500 m down the axis)
+  // hold to half a float step there (3e-5 m), so that is the tolerance here; the scene itself
+  // holds 1e-6 m (scene_validation.cpp).
+  const scene::Scene& s = statics_scene();
+  const auto path = scratch("hole.glb");
+  scene::export_scene(s, path, scene::ExportFormat::kGlb);
+  Assimp::Importer importer;
+  const aiScene* in = importer.ReadFile(path.string(), 0);
+  ASSERT_NE(in, nullptr) << importer.GetErrorString();
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e30), hi = -lo;
+  int found = 0;
+  for (unsigned i = 0; i < in->mNumMeshes; ++i) {
+    const aiMesh* m = in->mMeshes[i];
+    if (std::string(m->mName.C_Str()).rfind("wellbore: ", 0) != 0) continue;
+    ++found;
+    for (unsigned v = 0; v < m->mNumVertices; ++v) {
+      const Eigen::Vector3d p =
+          s.origin + Eigen::Vector3d(m->mVertices[v].x, m->mVertices[v].y, m->mVertices[v].z);
+      lo = lo.cwiseMin(p);
+      hi = hi.cwiseMax(p);
+    }
+  }
+  ASSERT_EQ(found, 1);
+  const double rh = 0.5 * test_scene::kHoleDiameter, R = test_scene::kBuildRadius;
+  const Eigen::Vector3d expected_lo(-rh, -rh, 0.0);
+  const Eigen::Vector3d expected_hi(R + test_scene::kLateral, rh, test_scene::kKickOff + R + rh);
+  EXPECT_LT((lo - expected_lo).cwiseAbs().maxCoeff(), 3e-5) << lo.transpose();
+  EXPECT_LT((hi - expected_hi).cwiseAbs().maxCoeff(), 3e-5) << hi.transpose();
+}
+
 TEST(SceneExportGlb, NodesAreNamedPerComponentUnderTheTitledRoot) {
   const scene::Scene& s = statics_scene();
   const auto path = scratch("names.glb");
