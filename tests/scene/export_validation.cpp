@@ -44,12 +44,27 @@ Point stored(const Eigen::Vector3d& v, const Eigen::Vector3d& origin) {
   return {static_cast<float>(d.x()), static_cast<float>(d.y()), static_cast<float>(d.z())};
 }
 
-std::filesystem::path scratch(const std::string& name) {
-  // One folder per process: ctest -j and other checkouts on the machine run these at once.
-  const auto dir =
+// One folder per process (ctest -j and other checkouts on the machine run these at once),
+// removed when the tests end.
+const std::filesystem::path& scratch_folder() {
+  static const std::filesystem::path path =
       std::filesystem::temp_directory_path() / ("bhadyn_scene_tests_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  return dir / name;
+  return path;
+}
+
+class RemoveScratchFolder : public testing::Environment {
+ public:
+  void TearDown() override {
+    std::error_code ec;
+    std::filesystem::remove_all(scratch_folder(), ec);
+  }
+};
+[[maybe_unused]] testing::Environment* const remove_scratch_folder =
+    testing::AddGlobalTestEnvironment(new RemoveScratchFolder);
+
+std::filesystem::path scratch(const std::string& name) {
+  std::filesystem::create_directories(scratch_folder());
+  return scratch_folder() / name;
 }
 
 struct Imported {
