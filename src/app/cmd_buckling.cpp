@@ -9,6 +9,7 @@
 #include "bhadyn/basic/buckling.hpp"
 #include "bhadyn/io/atomic_file.hpp"
 #include "bhadyn/io/quantity.hpp"
+#include "bhadyn/model/error.hpp"
 #include "bhadyn/report/analytic_report.hpp"
 #include "bhadyn/report/basic_report.hpp"
 #include "bhadyn/study/analysis.hpp"
@@ -32,8 +33,11 @@ int run_buckling(const BucklingCli& cli) {
   const units::UnitSystem system = display_units(cli.common, study);
   analytic::BucklingOptions options = analytic::BucklingOptions::from(study);
   if (!cli.wob.empty()) {
-    options.wob = io::parse_quantity_string(cli.wob, units::Dimension::kForce, system,
-                                            units::Flavour::kDefault, "--wob");
+    // A bare number is in the case's force unit (klbf oilfield, kN si), as in the case file.
+    options.wob = io::parse_option_quantity(
+        cli.wob, units::Dimension::kForce,
+        units::default_unit(units::Dimension::kForce, study.units).name, "--wob");
+    if (options.wob < 0.0) throw InputError("option --wob", "must not be negative");
   }
   for (int c = 0; c < 4; ++c) {
     const auto h = static_cast<analytic::HelicalCriterion>(c);
@@ -82,7 +86,9 @@ const Registrar registrar{Command{
     [](CLI::App& cmd) -> std::function<int()> {
       auto cli = std::make_shared<BucklingCli>();
       add_common_options(cmd, cli->common);
-      cmd.add_option("--wob", cli->wob, "Weight on bit, e.g. \"30 klbf\" (default: operating.wob)");
+      cmd.add_option("--wob", cli->wob,
+                     "Weight on bit, e.g. \"30 klbf\" or \"130 kN\"; a bare number is in the "
+                     "case's unit (klbf oilfield, kN si) (default: operating.wob)");
       cmd.add_option("--helical", cli->helical, "Helical criterion")
           ->check(CLI::IsMember(
               {"chen_lin_cheatham", "wu_juvkam_wold", "mitchell_loading", "mitchell_unloading"}));

@@ -7,6 +7,7 @@
 #include <iostream>
 
 #include "bhadyn/io/atomic_file.hpp"
+#include "bhadyn/io/quantity.hpp"
 #include "bhadyn/model/error.hpp"
 #include "bhadyn/model/units.hpp"
 #include "bhadyn/pro/forced_map.hpp"
@@ -20,37 +21,30 @@ namespace bhadyn::app {
 
 namespace {
 
-// "FROM:TO:STEP" in `unit` -> Range in SI (steps = round((to - from) / step)).
-model::Range parse_sweep(const std::string& text, double unit, const std::string& option) {
-  double v[3] = {0, 0, 0};
-  std::size_t start = 0;
-  for (int k = 0; k < 3; ++k) {
-    const std::size_t end = text.find(':', start);
-    if ((k < 2) != (end != std::string::npos)) {
-      throw InputError(option, "expected FROM:TO:STEP, got '" + text + "'");
-    }
-    const std::string part = text.substr(start, end == std::string::npos ? end : end - start);
-    try {
-      std::size_t used = 0;
-      v[k] = std::stod(part, &used);
-      if (used != part.size()) throw std::invalid_argument(part);
-    } catch (const std::exception&) {
-      throw InputError(option, "'" + part + "' is not a number in '" + text + "'");
-    }
-    start = end + 1;
-  }
-  if (!(v[2] > 0.0) || !(v[1] >= v[0])) {
-    throw InputError(option, "need TO >= FROM and STEP > 0 in '" + text + "'");
-  }
-  const int steps = static_cast<int>(std::lround((v[1] - v[0]) / v[2]));
-  return model::Range{v[0] * unit, (v[0] + steps * v[2]) * unit, steps};
+using units::Dimension;
+
+// A non-negative quantity option, bare numbers in `bare_unit` (stated in --help).
+double non_negative(const std::string& text, Dimension d, const char* bare_unit,
+                    const std::string& option) {
+  const double v = io::parse_option_quantity(text, d, bare_unit, option);
+  if (v < 0.0) throw InputError("option " + option, "must not be negative, got \"" + text + "\"");
+  return v;
 }
 
 void apply(const ForcedCli& cli, pro::ForcedOptions& o) {
-  if (!cli.rpm.empty()) o.rpm = parse_sweep(cli.rpm, units::kRpm, "--rpm");
-  if (cli.bit_force >= 0.0) o.bit_force_amplitude = cli.bit_force;
-  if (cli.endurance >= 0.0) o.endurance_limit = cli.endurance * units::kMegapascal;
-  if (cli.threshold >= 0.0) o.moment_threshold = cli.threshold;
+  if (!cli.rpm.empty()) {
+    o.rpm = io::parse_option_range(cli.rpm, Dimension::kAngularVelocity, "rpm", "--rpm");
+  }
+  if (!cli.bit_force.empty()) {
+    o.bit_force_amplitude = non_negative(cli.bit_force, Dimension::kForce, "N", "--bit-force");
+  }
+  if (!cli.endurance.empty()) {
+    o.endurance_limit =
+        non_negative(cli.endurance, Dimension::kPressure, "MPa", "--endurance-limit");
+  }
+  if (!cli.threshold.empty()) {
+    o.moment_threshold = non_negative(cli.threshold, Dimension::kMoment, "N.m", "--threshold");
+  }
   if (cli.mud_damping > -2.0) o.mud_damping = cli.mud_damping;
   if (cli.loss_factor >= 0.0) o.loss_factor = cli.loss_factor;
 }
@@ -93,8 +87,12 @@ const Registrar forced_registrar{Command{
       auto cli = std::make_shared<ForcedCli>();
       add_common_options(cmd, cli->common);
       add_forced_sweep_options(cmd, *cli);
-      cmd.add_flag("!--no-profiles", cli->profiles, "Leave the per-node profiles out of the JSON");
-      return [cli] { return run_forced(*cli); };
+      auto no_profiles = std::make_shared<bool>(false);
+      cmd.add_flag("--no-profiles", *no_profiles, "Leave the per-node profiles out of the JSON");
+      return [cli, no_profiles] {
+        cli->profiles = !*no_profiles;
+        return run_forced(*cli);
+      };
     }}};
 
 const Registrar forced_map_registrar{Command{
@@ -110,31 +108,40 @@ const Registrar forced_map_registrar{Command{
 }  // namespace
 
 void add_forced_sweep_options(CLI::App& cmd, ForcedCli& cli) {
-  cmd.add_option("--rpm", cli.rpm, "String speed sweep FROM:TO:STEP [rpm] (default: the case)");
-  cmd.add_option("--bit-force", cli.bit_force, "Axial bit force amplitude [N]");
+  cmd.add_option("--rpm", cli.rpm,
+                 "String speed sweep FROM:TO:STEP, e.g. 20:180:5 or \"2:3:0.1 Hz\"; bare "
+                 "numbers in rpm (default: analysis.forced.rpm)");
+  cmd.add_option("--bit-force", cli.bit_force,
+                 "Axial bit force amplitude, e.g. \"5 klbf\" or \"20 kN\"; a bare number is in N");
   cmd.add_option("--endurance-limit", cli.endurance,
-                 "Alternating bending stress limit at connections [MPa]");
-  cmd.add_option("--threshold", cli.threshold, "Dynamic bending moment threshold [N.m]");
+                 "Alternating bending stress limit at connections, e.g. \"30 ksi\"; a bare "
+                 "number is in MPa");
+  cmd.add_option("--threshold", cli.threshold,
+                 "Dynamic bending moment threshold, e.g. \"20 kN.m\" or \"15000 ft.lbf\"; a bare "
+                 "number is in N.m");
   cmd.add_option("--mud-damping", cli.mud_damping,
                  "Lateral mud damping per length [N.s/m2] (< 0: from the mud)");
   cmd.add_option("--loss-factor", cli.loss_factor, "Structural loss factor eta [-]");
 }
 
 void add_forced_map_options(CLI::App& cmd, ForcedCli& cli) {
-  cmd.add_option("--wob", cli.wob, "WOB rows FROM:TO:STEP [kN] (default: the case)");
+  cmd.add_option("--wob", cli.wob,
+                 "WOB rows FROM:TO:STEP, e.g. \"10:40:5 klbf\"; bare numbers in kN (default: the "
+                 "case)");
   cmd.add_option("--motor-rpm", cli.motor_rpm,
-                 "Motor-speed rows FROM:TO:STEP [rpm] instead of WOB");
+                 "Motor-speed rows FROM:TO:STEP instead of WOB; bare numbers in rpm");
 }
 
 int run_forced_map(const ForcedCli& cli) {
   const model::Study study = load_case(cli.common);
   pro::ForcedMapOptions o = pro::ForcedMapOptions::from_study(study);
   apply(cli, o.forced);
-  if (cli.threshold >= 0.0) o.moment_threshold = cli.threshold;
-  if (!cli.wob.empty()) o.wob = parse_sweep(cli.wob, units::kKilonewton, "--wob");
+  if (!cli.threshold.empty()) o.moment_threshold = o.forced.moment_threshold;
+  if (!cli.wob.empty()) o.wob = io::parse_option_range(cli.wob, Dimension::kForce, "kN", "--wob");
   if (!cli.motor_rpm.empty()) {
     o.axis = pro::ForcedMapAxis::kMotorSpeed;
-    o.motor_speed = parse_sweep(cli.motor_rpm, units::kRpm, "--motor-rpm");
+    o.motor_speed =
+        io::parse_option_range(cli.motor_rpm, Dimension::kAngularVelocity, "rpm", "--motor-rpm");
   }
   const study::Result result = study::run("forced-map", study, o);
   const auto& m = result.get<pro::ForcedMap>();

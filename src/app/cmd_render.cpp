@@ -7,6 +7,7 @@
 #include <iostream>
 
 #include "bhadyn/io/atomic_file.hpp"
+#include "bhadyn/io/quantity.hpp"
 #include "bhadyn/model/error.hpp"
 #include "bhadyn/render/plot_catalog.hpp"
 #include "bhadyn/study/analysis.hpp"
@@ -23,7 +24,7 @@ struct RenderOptions {
   std::string output;
   std::string size = "1200x700";
   float scale = 1.0f;
-  double rpm = 0.0;    // [rpm] dynamic-bending-moment: the string speed; 0 = the operating rpm
+  std::string rpm;     // dynamic-bending-moment: the string speed; "" = the operating rpm
   std::string layout;  // file for the panels' data -> pixel transforms; empty = none
 };
 
@@ -39,14 +40,18 @@ int run_render(const RenderOptions& o) {
   if (!entry->unavailable.empty()) {
     throw InputError("PLOT", "'" + o.plot + "' needs " + entry->unavailable);
   }
-  if (o.rpm != 0.0 && o.plot != "dynamic-bending-moment") {
-    throw InputError("--rpm", "only for the dynamic-bending-moment plot");
+  double rpm = 0.0;  // [rad/s]; 0 = the operating rpm
+  if (!o.rpm.empty()) {
+    if (o.plot != "dynamic-bending-moment") {
+      throw InputError("option --rpm", "only for the dynamic-bending-moment plot");
+    }
+    rpm = io::parse_option_quantity(o.rpm, units::Dimension::kAngularVelocity, "rpm", "--rpm");
+    if (!(rpm > 0.0)) throw InputError("option --rpm", "must be > 0, got \"" + o.rpm + "\"");
   }
-  if (o.rpm < 0.0) throw InputError("--rpm", "must be > 0");
   model::Study study = load_case(o.common);
   // The profile is drawn at the operating speed: --rpm sets it (nothing else of the forced
   // response depends on the operating rpm once it is not zero).
-  if (o.rpm > 0.0) study.operating.rotary_speed = o.rpm * units::kRpm;
+  if (rpm > 0.0) study.operating.rotary_speed = rpm;
   const units::UnitSystem system = display_units(o.common, study);
   std::vector<render::PlotSpec> panels;
   try {
@@ -68,24 +73,25 @@ int run_render(const RenderOptions& o) {
   return kExitOk;
 }
 
-const Registrar registrar{
-    Command{"render", "Export one plot of a case as PNG (off-screen, no display needed)", 80,
-            [](CLI::App& cmd) -> std::function<int()> {
-              auto o = std::make_shared<RenderOptions>();
-              cmd.add_option("PLOT", o->plot, "Plot: " + render::plot_names())->required();
-              cmd.add_option("CASE", o->common.case_path, "Case file (JSON)")->required();
-              cmd.add_option("-o,--output", o->output, "PNG file to write")->required();
-              cmd.add_option("--size", o->size, "Image size WIDTHxHEIGHT")->capture_default_str();
-              cmd.add_option("--scale", o->scale, "High-DPI scale of fonts and lines")
-                  ->capture_default_str();
-              cmd.add_option("--rpm", o->rpm,
-                             "dynamic-bending-moment: string speed [rpm] (default: operating)");
-              cmd.add_option("--layout", o->layout,
-                             "Also write each panel's data area and data range (text) to FILE");
-              cmd.add_option("--units", o->common.units, "oilfield or si (default: the case's)")
-                  ->check(CLI::IsMember({"oilfield", "si"}));
-              return [o] { return run_render(*o); };
-            }}};
+const Registrar registrar{Command{
+    "render", "Export one plot of a case as PNG (off-screen, no display needed)", 80,
+    [](CLI::App& cmd) -> std::function<int()> {
+      auto o = std::make_shared<RenderOptions>();
+      cmd.add_option("PLOT", o->plot, "Plot: " + render::plot_names())->required();
+      cmd.add_option("CASE", o->common.case_path, "Case file (JSON)")->required();
+      cmd.add_option("-o,--output", o->output, "PNG file to write")->required();
+      cmd.add_option("--size", o->size, "Image size WIDTHxHEIGHT")->capture_default_str();
+      cmd.add_option("--scale", o->scale, "High-DPI scale of fonts and lines")
+          ->capture_default_str();
+      cmd.add_option("--rpm", o->rpm,
+                     "dynamic-bending-moment: string speed, e.g. \"150 rpm\"; a bare number is in "
+                     "rpm (default: operating)");
+      cmd.add_option("--layout", o->layout,
+                     "Also write each panel's data area and data range (text) to FILE");
+      cmd.add_option("--units", o->common.units, "oilfield or si (default: the case's)")
+          ->check(CLI::IsMember({"oilfield", "si"}));
+      return [o] { return run_render(*o); };
+    }}};
 
 }  // namespace
 

@@ -54,35 +54,37 @@ void install_sigint_handler() {
 
 double quantity(const std::string& text, Dimension d, const model::Study& study,
                 const std::string& option) {
-  return io::parse_quantity_string(text, d, study.units, units::Flavour::kDefault, option);
+  // A bare number is in the case's unit of the dimension (klbf / kN, s, rpm, ft / m).
+  return io::parse_option_quantity(text, d, units::default_unit(d, study.units).name, option);
 }
 
 td::SimulationOptions simulation_options(const SimulateCli& cli, const model::Study& study) {
   td::SimulationOptions o = td::SimulationOptions::from_study(study);
   if (!cli.duration.empty()) {
     o.duration = quantity(cli.duration, Dimension::kTime, study, "--duration");
-    if (!(o.duration > 0.0)) throw InputError("--duration", "the duration must be positive");
+    if (!(o.duration > 0.0)) throw InputError("option --duration", "the duration must be positive");
   }
   if (!cli.rpm.empty()) {
     o.operating_speed = quantity(cli.rpm, Dimension::kAngularVelocity, study, "--rpm");
-    if (o.operating_speed < 0.0) throw InputError("--rpm", "the rotary speed must not be negative");
+    if (o.operating_speed < 0.0)
+      throw InputError("option --rpm", "the rotary speed must not be negative");
   }
   if (!cli.wob.empty()) {
     o.wob = quantity(cli.wob, Dimension::kForce, study, "--wob");
-    if (o.wob < 0.0) throw InputError("--wob", "the weight on bit must not be negative");
+    if (o.wob < 0.0) throw InputError("option --wob", "the weight on bit must not be negative");
   }
   if (!cli.dt.empty()) {
     o.max_step = quantity(cli.dt, Dimension::kTime, study, "--dt");
-    if (!(o.max_step > 0.0)) throw InputError("--dt", "the time step must be positive");
+    if (!(o.max_step > 0.0)) throw InputError("option --dt", "the time step must be positive");
   }
   if (!cli.ramp.empty()) {
     o.ramp_time = quantity(cli.ramp, Dimension::kTime, study, "--ramp");
-    if (o.ramp_time < 0.0) throw InputError("--ramp", "the ramp time must not be negative");
+    if (o.ramp_time < 0.0) throw InputError("option --ramp", "the ramp time must not be negative");
   }
   if (!cli.output_interval.empty()) {
     o.output_interval = quantity(cli.output_interval, Dimension::kTime, study, "--output-interval");
     if (o.output_interval < 0.0) {
-      throw InputError("--output-interval", "the output interval must not be negative");
+      throw InputError("option --output-interval", "the output interval must not be negative");
     }
   }
   return o;
@@ -106,7 +108,8 @@ int run_simulate(const SimulateCli& cli) {
   model::Study study = load_case(cli.common);
   if (!cli.model_length.empty()) {
     const double length = quantity(cli.model_length, Dimension::kLength, study, "--model-length");
-    if (!(length > 0.0)) throw InputError("--model-length", "the model length must be positive");
+    if (!(length > 0.0))
+      throw InputError("option --model-length", "the model length must be positive");
     study.analysis.statics.model_length = length;
   }
   const td::SimulationOptions options = simulation_options(cli, study);
@@ -166,6 +169,7 @@ const Registrar registrar{Command{
     45, [](CLI::App& cmd) -> std::function<int()> {
       auto cli = std::make_shared<SimulateCli>();
       add_common_options(cmd, cli->common, false);
+      // Bare numbers in the options below are in the case's units (klbf / kN, s, rpm, ft / m).
       cmd.add_option("--duration", cli->duration, "Simulated time, e.g. \"20 s\" (case default)");
       cmd.add_option("--rpm", cli->rpm, "Top-drive speed after the ramp, e.g. \"120 rpm\"");
       cmd.add_option("--wob", cli->wob, "Weight on bit, e.g. \"20 klbf\" or \"90 kN\"");

@@ -16,9 +16,9 @@ struct ForcedCli {
   std::string rpm;
   std::string wob;
   std::string motor_rpm;
-  double bit_force = -1.0;    // [N]
-  double endurance = -1.0;    // [Pa] given in MPa
-  double threshold = -1.0;    // [N.m]
+  std::string bit_force;      // "" = the case; bare number [N]
+  std::string endurance;      // "" = the case; bare number [MPa]
+  std::string threshold;      // "" = the case; bare number [N.m]
   double mud_damping = -2.0;  // [N.s/m2]
   double loss_factor = -1.0;
   bool profiles = true;

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <optional>
+#include <vector>
 
 #include "bhadyn/model/error.hpp"
 #include "bhadyn/model/text.hpp"
@@ -119,6 +120,22 @@ std::optional<std::string> shortest_exact(double value_si, double factor) {
   return std::nullopt;
 }
 
+// The number at the start of `t` and the unit text after it (trimmed); nothing when `t` does not
+// start with a finite number.
+struct NumberAndUnit {
+  double number = 0.0;
+  std::string_view unit;
+};
+std::optional<NumberAndUnit> split_number(std::string_view t) {
+  const char* begin = t.data();
+  const char* end = t.data() + t.size();
+  if (begin != end && *begin == '+') ++begin;
+  double number = 0.0;
+  const auto [ptr, ec] = std::from_chars(begin, end, number);
+  if (ec != std::errc() || ptr == begin || !std::isfinite(number)) return std::nullopt;
+  return NumberAndUnit{number, trim(std::string_view(ptr, static_cast<std::size_t>(end - ptr)))};
+}
+
 }  // namespace
 
 double parse_quantity_string(std::string_view text, units::Dimension dimension,
@@ -193,6 +210,102 @@ std::string format_quantity(double value_si, units::Dimension dimension, units::
   const std::optional<std::string> text = shortest_exact(value_si, 1.0);
   BHADYN_ASSERT(text.has_value(), "%.17g did not round-trip " << value_si);
   return si->name == "-" ? *text : *text + " " + std::string(si->name);
+}
+
+std::string option_examples(units::Dimension dimension) {
+  using D = units::Dimension;
+  switch (dimension) {
+    case D::kForce:
+      return "\"5 klbf\" or \"20 kN\"";
+    case D::kMoment:
+      return "\"15000 ft.lbf\" or \"20 kN.m\"";
+    case D::kPressure:
+      return "\"30 ksi\" or \"200 MPa\"";
+    case D::kAngularVelocity:
+      return "\"150 rpm\" or \"2.5 Hz\"";
+    case D::kLength:
+      return "\"8.5 in\" or \"30 m\"";
+    case D::kTime:
+      return "\"20 s\" or \"10 ms\"";
+    default: {
+      const units::UnitDef& si = units::default_unit(dimension, units::UnitSystem::kSi);
+      return "\"" + example_of(dimension, units::Flavour::kDefault) + "\" or \"1 " +
+             std::string(si.name) + "\"";
+    }
+  }
+}
+
+double parse_option_quantity(std::string_view text, units::Dimension dimension,
+                             std::string_view bare_unit, const std::string& option) {
+  const std::optional<units::UnitDef> bare = units::find_unit(bare_unit);
+  BHADYN_ASSERT(bare && bare->dimension == dimension,
+                "bare unit " << bare_unit << " of " << option << " is not a unit of "
+                             << units::dimension_name(dimension));
+  const std::string dim = units::dimension_name(dimension);
+  const std::string t(trim(text));
+  const std::string expected = "expected " + article(dim) + dim + " such as " +
+                               option_examples(dimension) + " (a bare number is in " +
+                               std::string(bare->name) + ")";
+  const std::optional<NumberAndUnit> parsed = split_number(t);
+  if (!parsed) throw InputError("option " + option, expected + ", got \"" + t + "\"");
+  std::optional<units::UnitDef> unit = bare;
+  if (!parsed->unit.empty()) {
+    unit = units::find_unit(parsed->unit);
+    if (!unit) {
+      throw InputError("option " + option,
+                       "unknown unit \"" + std::string(parsed->unit) + "\" in \"" + t + "\"; " +
+                           expected + "; accepted units: " + units::accepted_units(dimension));
+    }
+    if (unit->dimension != dimension) {
+      throw InputError("option " + option, "\"" + std::string(parsed->unit) + "\" is a unit of " +
+                                               units::dimension_name(unit->dimension) +
+                                               ", not of " + dim + "; " + expected + ", got \"" +
+                                               t + "\"");
+    }
+  }
+  const double value = parsed->number * unit->factor;
+  if (!std::isfinite(value)) {
+    throw InputError("option " + option, "\"" + t + "\" is out of range; " + expected);
+  }
+  return value;
+}
+
+model::Range parse_option_range(std::string_view text, units::Dimension dimension,
+                                std::string_view bare_unit, const std::string& option) {
+  const std::string t(trim(text));
+  std::vector<std::string> parts;
+  std::size_t start = 0;
+  for (std::size_t colon = t.find(':'); colon != std::string::npos; colon = t.find(':', start)) {
+    parts.push_back(t.substr(start, colon - start));
+    start = colon + 1;
+  }
+  parts.push_back(t.substr(start));
+  if (parts.size() != 3) {
+    throw InputError("option " + option,
+                     "expected FROM:TO:STEP such as \"20:180:5\" or with a "
+                     "unit after the last number, got \"" +
+                         t + "\"");
+  }
+  // A unit written only after STEP applies to FROM and TO as well.
+  const std::optional<NumberAndUnit> last = split_number(trim(parts[2]));
+  if (last && !last->unit.empty()) {
+    for (int k = 0; k < 2; ++k) {
+      const std::optional<NumberAndUnit> p = split_number(trim(parts[k]));
+      if (p && p->unit.empty()) parts[k] += " " + std::string(last->unit);
+    }
+  }
+  double v[3] = {0.0, 0.0, 0.0};
+  for (int k = 0; k < 3; ++k) {
+    v[k] = parse_option_quantity(parts[k], dimension, bare_unit, option);
+  }
+  if (!(v[2] > 0.0) || !(v[1] >= v[0])) {
+    throw InputError("option " + option, "need TO >= FROM and STEP > 0 in \"" + t + "\"");
+  }
+  if ((v[1] - v[0]) / v[2] > 1e6) {
+    throw InputError("option " + option, "more than 1000000 steps in \"" + t + "\"");
+  }
+  const int steps = static_cast<int>(std::lround((v[1] - v[0]) / v[2]));
+  return model::Range{v[0], v[0] + steps * v[2], steps};
 }
 
 }  // namespace bhadyn::io

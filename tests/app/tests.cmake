@@ -89,3 +89,48 @@ foreach(t cli.simulate.json cli.simulate.csv_and_hdf5 cli.simulate.sensor_above_
         cli.simulate.bad_duration cli.simulate.bad_duration_unit)
   set_tests_properties(${t} PROPERTIES ENVIRONMENT BHADYN_TOOL_LIBRARY=${PROJECT_SOURCE_DIR}/tool_library)
 endforeach()
+
+# Units on the CLI options (issue 16): the same units as the case file; a bare number is in the
+# unit the option's --help states (N, N.m, MPa, kN, rpm for the forced options; the case's units
+# for buckling --wob and simulate). Bad values name the option and what was expected.
+set(bhadyn_example_env BHADYN_TOOL_LIBRARY=${PROJECT_SOURCE_DIR}/tool_library)
+bhadyn_cli_test(cli.options.bit_force_not_a_force 2 ARGS forced
+                ${PROJECT_SOURCE_DIR}/examples/motor-6.75in-near-vertical.json --bit-force abc
+                STDERR "option --bit-force: expected a force such as \"5 klbf\" or \"20 kN\" \\(a bare number is in N\\), got \"abc\""
+                ENV ${bhadyn_example_env})
+bhadyn_cli_test(cli.options.threshold_wrong_dimension 2 ARGS forced-map
+                ${PROJECT_SOURCE_DIR}/examples/motor-6.75in-near-vertical.json --threshold "3 kg"
+                STDERR "option --threshold: \"kg\" is a unit of mass, not of moment"
+                ENV ${bhadyn_example_env})
+bhadyn_cli_test(cli.options.endurance_unknown_unit 2 ARGS forced
+                ${PROJECT_SOURCE_DIR}/examples/motor-6.75in-near-vertical.json
+                --endurance-limit "30 kpsi" STDERR "option --endurance-limit: unknown unit \"kpsi\".*accepted units: .*ksi"
+                ENV ${bhadyn_example_env})
+bhadyn_cli_test(cli.options.negative_bit_force 2 ARGS forced
+                ${PROJECT_SOURCE_DIR}/examples/motor-6.75in-near-vertical.json --bit-force "-5 kN"
+                STDERR "option --bit-force: must not be negative"
+                ENV ${bhadyn_example_env})
+bhadyn_cli_test(cli.options.sweep_wrong_unit 2 ARGS forced-map
+                ${PROJECT_SOURCE_DIR}/examples/motor-6.75in-near-vertical.json --wob "10:40:5 ft"
+                STDERR "option --wob: \"ft\" is a unit of length, not of force"
+                ENV ${bhadyn_example_env})
+bhadyn_cli_test(cli.options.buckling_wob_not_a_force 2 ARGS buckling
+                ${PROJECT_SOURCE_DIR}/examples/motor-6.75in-near-vertical.json --wob "30 kN.m"
+                STDERR "option --wob: \"kN.m\" is a unit of moment, not of force.*bare number is in klbf"
+                ENV ${bhadyn_example_env})
+# The values arrive in SI: --threshold "20 kN.m" is 20000 N.m; --wob "10:20:10 klbf" rows are
+# 10 and 20 klbf = 44482.216 and 88964.432 N (1 lbf = 4.4482216152605 N; 1e-6 relative);
+# --endurance-limit "30 ksi" is 30000 lbf/in2 = 206.84272e6 Pa (1e-6 relative). One rpm point.
+bhadyn_cli_test(cli.options.forced_map_units 0 ARGS forced-map
+                ${PROJECT_SOURCE_DIR}/examples/motor-6.75in-near-vertical.json --rpm "60:60:1 rpm"
+                --wob "10:20:10 klbf" --threshold "20 kN.m" --json -
+                JSON moment_threshold_nm 19999.99 20000.01 rows.0.wob_n 44482.17 44482.26
+                     rows.1.wob_n 88964.34 88964.52 rpm.0 59.99999 60.00001
+                ENV ${bhadyn_example_env})
+bhadyn_cli_test(cli.options.forced_units 0 ARGS forced
+                ${PROJECT_SOURCE_DIR}/examples/motor-6.75in-near-vertical.json --rpm "1:1:1 Hz"
+                --endurance-limit "30 ksi" --bit-force "5 klbf" --no-profiles --json -
+                JSON endurance_limit_pa 206842512 206842926 rpm.0 59.99999 60.00001
+                ENV ${bhadyn_example_env})
+bhadyn_cli_test(cli.options.help_states_bare_units 0 ARGS forced --help
+                STDOUT "--bit-force.*a bare number is in N.*--threshold.*a bare number is in N\\.m")

@@ -173,5 +173,75 @@ TEST(Quantity, FormatRoundTripsExactly) {
             0.0);
 }
 
+// Command-line options (issue 16): the same units as the case file, bare numbers in the unit the
+// option's --help states. Expected SI values typed from the definitions (1 lbf = 0.45359237 x
+// 9.80665 N, 1 ft = 0.3048 m, 1 in = 0.0254 m, 1 psi = 1 lbf/in2); tolerance 1e-12 relative.
+TEST(OptionQuantity, TakesUnitsAndBareNumbersInTheStatedUnit) {
+  const double lbf = 0.45359237 * 9.80665;
+  const auto near = [](double got, double want) { return std::abs(got - want) <= 1e-12 * want; };
+  EXPECT_TRUE(near(parse_option_quantity("5 klbf", D::kForce, "N", "--bit-force"), 5000 * lbf));
+  EXPECT_TRUE(near(parse_option_quantity("300 kN", D::kForce, "N", "--bit-force"), 300e3));
+  EXPECT_TRUE(near(parse_option_quantity("5000", D::kForce, "N", "--bit-force"), 5000.0));
+  EXPECT_TRUE(near(parse_option_quantity("5000", D::kForce, "klbf", "--wob"), 5000e3 * lbf));
+  EXPECT_TRUE(near(parse_option_quantity("20 kN.m", D::kMoment, "N.m", "--threshold"), 20e3));
+  EXPECT_TRUE(near(parse_option_quantity("15000 ft.lbf", D::kMoment, "N.m", "--threshold"),
+                   15000 * 0.3048 * lbf));
+  EXPECT_TRUE(near(parse_option_quantity("150 rpm", D::kAngularVelocity, "rpm", "--rpm"),
+                   150 * 2 * kPi / 60));
+  EXPECT_TRUE(near(parse_option_quantity("8.5 in", D::kLength, "m", "--model-length"), 0.2159));
+  EXPECT_TRUE(near(parse_option_quantity("30 ksi", D::kPressure, "MPa", "--endurance-limit"),
+                   30e3 * lbf / (0.0254 * 0.0254)));
+  EXPECT_TRUE(near(parse_option_quantity("200", D::kPressure, "MPa", "--endurance-limit"), 200e6));
+}
+
+std::string option_error(std::string_view text, D d, std::string_view bare,
+                         const std::string& option) {
+  try {
+    parse_option_quantity(text, d, bare, option);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "accepted";
+}
+
+TEST(OptionQuantity, BadValuesNameTheOptionAndWhatWasExpected) {
+  EXPECT_EQ(option_error("abc", D::kForce, "N", "--bit-force"),
+            "option --bit-force: expected a force such as \"5 klbf\" or \"20 kN\" (a bare "
+            "number is in N), got \"abc\"");
+  const std::string wrong = option_error("3 kg", D::kMoment, "N.m", "--threshold");
+  EXPECT_NE(wrong.find("option --threshold: \"kg\" is a unit of mass, not of moment"),
+            std::string::npos)
+      << wrong;
+  const std::string unknown = option_error("5 klb", D::kForce, "N", "--bit-force");
+  EXPECT_NE(unknown.find("unknown unit \"klb\""), std::string::npos) << unknown;
+  EXPECT_NE(unknown.find("accepted units: "), std::string::npos) << unknown;
+  EXPECT_NE(option_error("", D::kForce, "N", "--bit-force").find("got \"\""), std::string::npos);
+  EXPECT_NE(option_error("nan", D::kForce, "N", "--bit-force").find("expected a force"),
+            std::string::npos);
+  EXPECT_NE(option_error("1e308 klbf", D::kForce, "N", "--bit-force").find("out of range"),
+            std::string::npos);
+}
+
+TEST(OptionQuantity, SweepsTakeOneUnitForAllThreeNumbers) {
+  const double lbf = 0.45359237 * 9.80665;
+  const model::Range wob = parse_option_range("10:40:5 klbf", D::kForce, "kN", "--wob");
+  EXPECT_EQ(wob.steps, 6);
+  EXPECT_NEAR(wob.from, 10e3 * lbf, 1e-9);
+  EXPECT_NEAR(wob.to, 40e3 * lbf, 1e-9);
+  const model::Range bare = parse_option_range("40:160:40", D::kForce, "kN", "--wob");
+  EXPECT_EQ(bare.steps, 3);
+  EXPECT_DOUBLE_EQ(bare.to, 160e3);
+  const model::Range hz = parse_option_range("1 Hz:3 Hz:0.5 Hz", D::kAngularVelocity, "rpm", "x");
+  EXPECT_EQ(hz.steps, 4);
+  EXPECT_NEAR(hz.to, 3 * 2 * kPi, 1e-12);
+  // TO moves onto the last whole step (as before the units): 20:50:20 rpm is 20, 40, 60.
+  const model::Range rpm = parse_option_range("20:50:20", D::kAngularVelocity, "rpm", "--rpm");
+  EXPECT_EQ(rpm.steps, 2);
+  EXPECT_NEAR(rpm.to, 60 * 2 * kPi / 60, 1e-12);
+  for (const char* bad : {"60:40:10", "40:60", "40:60:0", "a:b:c", "1:2:3:4", "10:40:5 kg"}) {
+    EXPECT_THROW(parse_option_range(bad, D::kAngularVelocity, "rpm", "--rpm"), InputError) << bad;
+  }
+}
+
 }  // namespace
 }  // namespace bhadyn::io

@@ -6,6 +6,7 @@
 #include <string>
 #include <string_view>
 
+#include "bhadyn/model/operating.hpp"
 #include "bhadyn/model/units.hpp"
 
 namespace bhadyn::io {
@@ -15,6 +16,23 @@ namespace bhadyn::io {
 double parse_quantity_string(std::string_view text, units::Dimension dimension,
                              units::UnitSystem system, units::Flavour flavour,
                              const std::string& field);
+
+// A command-line option's value: "<number> <unit>" ("5 klbf", "20 kN.m", "150 rpm") or a bare
+// number in `bare_unit` (the unit that the option's --help states). Throws
+// InputError("option " + option, ...) as `expected a force such as "5 klbf" or "20 kN" (a bare
+// number is in N), got "abc"; accepted units: ...`.
+double parse_option_quantity(std::string_view text, units::Dimension dimension,
+                             std::string_view bare_unit, const std::string& option);
+
+// A sweep option "FROM:TO:STEP" with an optional unit after the last number ("10:40:5 klbf") or
+// after each number, bare numbers in `bare_unit`. Returns the Range in SI with
+// steps = round((TO - FROM) / STEP) and TO moved onto the last whole step. Needs TO >= FROM and
+// STEP > 0.
+model::Range parse_option_range(std::string_view text, units::Dimension dimension,
+                                std::string_view bare_unit, const std::string& option);
+
+// Two typical values of a dimension, oilfield and SI, for messages: "\"5 klbf\" or \"20 kN\"".
+std::string option_examples(units::Dimension dimension);
 
 // A JSON number (in the system's default unit for the dimension) or a string as above.
 double parse_quantity(const nlohmann::json& value, units::Dimension dimension,
