@@ -2,8 +2,10 @@
 // The CLI's command registry. Each cmd_*.cpp registers one command with a static Registrar; main
 // builds the CLI11 app from the registry. Conventions for every command:
 //   bhadyn COMMAND CASE [--json PATH|-] [--csv DIR] [--units oilfield|si]
-// Exit codes: 0 ok, 2 bad input, 3 numerical failure (diagnostics printed), 1 anything else,
-// 130 interrupted by Ctrl-C with valid partial outputs (`simulate`).
+// Exit codes (the table is in main.cpp's --help footer, README.md and docs/file-format.md): 0
+// finished, 1 an output could not be written or an internal error, 2 bad input or usage, 3
+// numerical failure (diagnostics printed), 130 interrupted by Ctrl-C with valid partial outputs
+// (`simulate`).
 
 #include <CLI/CLI.hpp>
 #include <functional>

@@ -18,6 +18,9 @@ namespace {
 [[noreturn]] void fail(const std::filesystem::path& path, const std::string& what) {
   throw InputError("", what, path.string());
 }
+[[noreturn]] void fail_write(const std::filesystem::path& path, const std::string& what) {
+  throw WriteError("", what, path.string());
+}
 }  // namespace
 
 void write_file_atomic(const std::filesystem::path& path, std::string_view content) {
@@ -25,7 +28,8 @@ void write_file_atomic(const std::filesystem::path& path, std::string_view conte
   std::string tmpl = (dir / ("." + path.filename().string() + ".tmpXXXXXX")).string();
   const int fd = ::mkstemp(tmpl.data());
   if (fd < 0)
-    fail(path, std::string("cannot create a temporary file next to it: ") + std::strerror(errno));
+    fail_write(path,
+               std::string("cannot create a temporary file next to it: ") + std::strerror(errno));
   const std::string tmp = tmpl;
   std::size_t written = 0;
   while (written < content.size()) {
@@ -35,14 +39,14 @@ void write_file_atomic(const std::filesystem::path& path, std::string_view conte
       const std::string err = std::strerror(errno);
       ::close(fd);
       ::unlink(tmp.c_str());
-      fail(path, "write failed (" + err + "); the existing file is unchanged");
+      fail_write(path, "write failed (" + err + "); the existing file is unchanged");
     }
     written += static_cast<std::size_t>(n);
   }
   if (::fsync(fd) != 0 || ::close(fd) != 0) {
     const std::string err = std::strerror(errno);
     ::unlink(tmp.c_str());
-    fail(path, "write failed (" + err + "); the existing file is unchanged");
+    fail_write(path, "write failed (" + err + "); the existing file is unchanged");
   }
   // Keep the permissions of the file being replaced (mkstemp creates 0600).
   std::error_code ec;
@@ -56,7 +60,7 @@ void write_file_atomic(const std::filesystem::path& path, std::string_view conte
   if (::rename(tmp.c_str(), path.c_str()) != 0) {
     const std::string err = std::strerror(errno);
     ::unlink(tmp.c_str());
-    fail(path, "cannot replace the file (" + err + "); the existing file is unchanged");
+    fail_write(path, "cannot replace the file (" + err + "); the existing file is unchanged");
   }
 }
 
@@ -65,7 +69,8 @@ AtomicTextFile::AtomicTextFile(std::filesystem::path path) : path_(std::move(pat
   temporary_ = (dir / ("." + path_.filename().string() + ".tmpXXXXXX")).string();
   fd_ = ::mkstemp(temporary_.data());
   if (fd_ < 0) {
-    fail(path_, std::string("cannot create a temporary file next to it: ") + std::strerror(errno));
+    fail_write(path_,
+               std::string("cannot create a temporary file next to it: ") + std::strerror(errno));
   }
 }
 
@@ -87,7 +92,7 @@ void AtomicTextFile::flush() {
     const ssize_t n = ::write(fd_, buffer_.data() + written, buffer_.size() - written);
     if (n < 0) {
       if (errno == EINTR) continue;
-      fail(path_, std::string("write failed (") + std::strerror(errno) + ")");
+      fail_write(path_, std::string("write failed (") + std::strerror(errno) + ")");
     }
     written += static_cast<std::size_t>(n);
   }
@@ -99,14 +104,14 @@ void AtomicTextFile::commit() {
   if (::fsync(fd_) != 0 || ::close(fd_) != 0) {
     fd_ = -1;
     ::unlink(temporary_.c_str());
-    fail(path_, std::string("write failed (") + std::strerror(errno) + ")");
+    fail_write(path_, std::string("write failed (") + std::strerror(errno) + ")");
   }
   fd_ = -1;
   ::chmod(temporary_.c_str(), 0644);
   if (::rename(temporary_.c_str(), path_.c_str()) != 0) {
     const std::string err = std::strerror(errno);
     ::unlink(temporary_.c_str());
-    fail(path_, "cannot replace the file (" + err + ")");
+    fail_write(path_, "cannot replace the file (" + err + ")");
   }
 }
 

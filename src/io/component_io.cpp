@@ -169,7 +169,8 @@ model::Component parse_component(const nlohmann::json& value, const std::string&
           o.path("ref"),
           "unknown tool-library id \"" + ref_id + "\" (the library has " +
               std::to_string(ctx.library != nullptr ? ctx.library->entries().size() : 0) +
-              " entries; see default_tool_library_dir or $BHADYN_TOOL_LIBRARY)");
+              " entries; it is read from $BHADYN_TOOL_LIBRARY, else from the tool_library folder "
+              "beside the bhadyn executable or in the source tree)");
     }
     c = entry->component;
     c.library_id = ref_id;

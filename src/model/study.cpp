@@ -3,18 +3,22 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <string>
 
 #include "bhadyn/model/bha.hpp"
 #include "bhadyn/model/error.hpp"
 #include "bhadyn/model/format.hpp"
+#include "bhadyn/model/section.hpp"
 #include "bhadyn/model/trajectory.hpp"
 #include "bhadyn/model/units.hpp"
 
 namespace bhadyn::model {
 
 namespace {
+
+constexpr double kBitHoleTolerance = 0.25 * units::kInch;  // [m] hole at the bit vs bit size
 
 std::string inches(double m) {
   return units::format_number(m / units::kInch, 4) + " in";
@@ -152,6 +156,85 @@ void validate_sensors(const Study& study) {
   }
 }
 
+// The bit drills the hole: the hole section at the bit has the bit's size (gauge, else body OD).
+// A section more than 1/4 in larger is a wrong section or a wrong bit (a larger hole, opened by
+// a reamer or washed out, lies above the bit). A warning, not an error: test models use a
+// stand-in "bit" of the BHA's OD. Empty when the sizes agree.
+std::string bit_smaller_than_hole(const Study& study, double depth) {
+  if (study.bha.components.empty()) return {};
+  const Component& bit = study.bha.components.front();
+  if (bit.type != ComponentType::kBit) return {};
+  const bool gauge = bit.bit && bit.bit->gauge > 0.0;
+  const double size = gauge ? bit.bit->gauge : bit.od;
+  const HoleSection* h = hole_section_at(study.wellbore, depth);
+  if (h == nullptr || h->diameter <= size + kBitHoleTolerance) return {};
+  const std::size_t k = static_cast<std::size_t>(h - study.wellbore.hole_sections.data());
+  return std::string(gauge ? "bha[0].bit.gauge" : "bha[0].od") + ": the bit, " + inches(size) +
+         ", is smaller than the hole section at the bit, hole[" + std::to_string(k) + "] \"" +
+         h->name + "\" of " + inches(h->diameter) +
+         "; the bit drills the hole, so that section should have the bit's size (within 1/4 in)";
+}
+
+// Two hole sections over the same MD with different diameters: which wall holds is ambiguous.
+void validate_hole_overlaps(const Wellbore& well) {
+  const auto& hs = well.hole_sections;
+  for (std::size_t j = 0; j < hs.size(); ++j) {
+    for (std::size_t i = 0; i < j; ++i) {
+      const double top = std::max(hs[i].md_top, hs[j].md_top);
+      const double bottom = std::min(hs[i].md_bottom, hs[j].md_bottom);
+      if (bottom - top <= kFeatureMergeDistance || hs[i].diameter == hs[j].diameter) continue;
+      std::ostringstream os;
+      os << "hole[" << j << "] \"" << hs[j].name << "\" overlaps hole[" << i << "] \"" << hs[i].name
+         << "\" from MD " << top << " to " << bottom
+         << " m with another diameter; give each MD one hole section";
+      require(false, "hole[" + std::to_string(j) + "].from", os.str());
+    }
+  }
+}
+
+void require_non_negative(const Range& r, const std::string& path) {
+  require(std::isfinite(r.from) && r.from >= 0.0, path + ".from", "must not be negative");
+}
+
+}  // namespace
+
+double axial_buoyed_weight(const Study& study, double up_to) {
+  const double depth = bit_depth(study);
+  if (study.wellbore.survey.empty()) return 0.0;
+  const Trajectory trajectory(study.wellbore.survey);
+  const StringLayout layout = layout_string(study.bha, study.drill_string, depth);
+  double weight = 0.0;
+  for (const PlacedComponent& p : layout.placed) {
+    if (p.bottom >= up_to) break;
+    const double w = section_properties(*p.component, study.fluid.density).buoyed_weight;
+    const double top = std::min(p.top, up_to);
+    const int n = std::max(1, static_cast<int>(std::ceil((top - p.bottom) / 10.0)));
+    const double ds = (top - p.bottom) / n;
+    for (int k = 0; k < n; ++k) {  // midpoint rule over <= 10 m steps
+      const double md = depth - (p.bottom + (k + 0.5) * ds);
+      weight += w * ds * std::cos(trajectory.at(md).inclination);
+    }
+  }
+  return weight;
+}
+
+namespace {
+
+// The WOB the string can give: its whole buoyed weight along the hole (no friction, an upper
+// bound), for a string that reaches surface, where nothing else pushes. Empty when it can.
+std::string wob_above_string_weight(const Study& study) {
+  if (!study.drill_string.extend_to_surface || study.operating.wob <= 0.0) return {};
+  const double weight = axial_buoyed_weight(study, std::numeric_limits<double>::infinity());
+  if (study.operating.wob <= weight) return {};
+  const auto force = [&](double n) {
+    return units::format_quantity(n, units::Dimension::kForce, study.units);
+  };
+  return "the weight on bit, " + force(study.operating.wob) +
+         ", is more than the whole string's buoyed weight along the hole, " + force(weight) +
+         " (the hook load would be negative): no rig can put it on the bit; results at this WOB "
+         "describe no real well";
+}
+
 }  // namespace
 
 double bit_depth(const Study& study) {
@@ -184,6 +267,13 @@ void validate(const Study& study) {
           "rotary speed must not be negative");
   require(study.operating.bit_depth >= 0.0, "operating.bit_depth",
           "bit depth must not be negative");
+  require_non_negative(study.ranges.wob, "ranges.wob");
+  require_non_negative(study.ranges.rotary_speed, "ranges.rpm");
+  require_non_negative(study.ranges.flow_rate, "ranges.flow_rate");
+  require_non_negative(study.analysis.forced.rpm, "analysis.forced.rpm");
+  require_non_negative(study.analysis.lateral_map.wob, "analysis.lateral_map.wob");
+  require_non_negative(study.analysis.snaking.wob, "analysis.snaking.wob");
+  validate_hole_overlaps(study.wellbore);
 
   const double depth = bit_depth(study);
   double distance = 0.0;
@@ -260,6 +350,30 @@ std::vector<std::string> warnings(const Study& study) {
   }
   for (const std::string& gap : hole_gaps(study.wellbore, depth))
     out.push_back(gap);
+  if (std::string bit = bit_smaller_than_hole(study, depth); !bit.empty()) out.push_back(bit);
+  double bha_weight = 0.0;
+  std::string over_string_weight;
+  // The neutral-point rule is for near-vertical wells (below 30 deg at the bit).
+  bool near_vertical = false;
+  try {
+    bha_weight = axial_buoyed_weight(study, bha);
+    over_string_weight = wob_above_string_weight(study);
+    near_vertical = !study.wellbore.survey.empty() &&
+                    Trajectory(study.wellbore.survey).at(depth).inclination < 30.0 * units::kDegree;
+  } catch (const InputError&) {  // a bad survey: validate says so
+  }
+  if (!over_string_weight.empty()) {
+    out.push_back(over_string_weight);
+    return out;  // the neutral point sentence below would add nothing
+  }
+  if (near_vertical && study.operating.wob > bha_weight && bha_weight > 0.0) {
+    const auto force = [&](double n) {
+      return units::format_quantity(n, units::Dimension::kForce, study.units);
+    };
+    out.push_back("the weight on bit, " + force(study.operating.wob) +
+                  ", is more than the BHA's buoyed weight along the hole, " + force(bha_weight) +
+                  ": the neutral point is above the BHA and the pipe above it is in compression");
+  }
   return out;
 }
 

@@ -43,7 +43,7 @@ Table natfreq_sections_table(const analytic::NatfreqResult& r) {
       .add_column(col("Top", "top_m", D::kLength, F::kDepth))
       .add_column(col("EA", "axial_stiffness_n", D::kForce))
       .add_column(col("Axial mass", "axial_mass_kg_per_m", D::kMassPerLength))
-      .add_column(col("GJ (N.m2)", "torsional_stiffness_n_m2", D::kDimensionless))
+      .add_column(col("GJ (N.m2)", "torsional_stiffness_nm2", D::kDimensionless))
       .add_column(col("c axial (m/s)", "axial_wave_speed_m_per_s", D::kDimensionless))
       .add_column(col("c torsion (m/s)", "torsional_wave_speed_m_per_s", D::kDimensionless))
       .add_column(col("Tool joints", "tool_joint_equivalent", D::kDimensionless));
@@ -91,7 +91,7 @@ Table mode_shape_table(const analytic::RodMode& mode, const std::string& kind) {
       .add_column(col(axial ? "Displacement" : "Twist", axial ? "displacement" : "twist",
                       D::kDimensionless))
       .add_column(col(axial ? "Axial force per unit displacement" : "Torque per unit twist",
-                      axial ? "force_n_per_m" : "torque_n_m_per_rad",
+                      axial ? "force_n_per_m" : "torque_nm_per_rad",
                       axial ? D::kStiffness : D::kRotationalStiffness));
   for (const analytic::ModeShapePoint& p : mode.shape) {
     t.add_row({p.distance_from_bit, p.displacement, p.force});
@@ -174,7 +174,7 @@ nlohmann::json buckling_json(const analytic::BucklingResult& r) {
                  {"component_index", s.component_index},
                  {"bottom_m", s.bottom},
                  {"top_m", s.top},
-                 {"ei_n_m2", s.ei},
+                 {"ei_nm2", s.ei},
                  {"buoyed_weight_n_per_m", s.buoyed_weight},
                  {"critical_distance_from_bit_m", s.critical_distance_from_bit},
                  {"inclination_deg", s.inclination / units::kDegree},

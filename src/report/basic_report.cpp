@@ -284,7 +284,7 @@ nlohmann::json critical_speeds_json(const basic::CriticalSpeedResult& r) {
                 {"bit_inclination_deg", m.bit_inclination / units::kDegree},
                 {"lateral_supports_m", m.support_positions},
                 {"notes", m.notes},
-                {"solve_seconds", m.solve_seconds}};
+                {"solve_s", m.solve_seconds}};
   j["model"]["gravity_foundation"] = m.gravity_foundation;
   j["model"]["tangency_point_m"] =
       m.tangency_point > 0.0 ? nlohmann::json(m.tangency_point) : nlohmann::json(nullptr);

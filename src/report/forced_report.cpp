@@ -419,7 +419,7 @@ json forced_map_json(const pro::ForcedMap& m) {
     rows.push_back(jr);
   }
   j["rows"] = rows;
-  j["seconds"] = m.seconds;
+  j["elapsed_s"] = m.seconds;
   return j;
 }
 

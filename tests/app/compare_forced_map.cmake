@@ -1,5 +1,5 @@
 # `bhadyn lateral-map CASE --forced` against `bhadyn forced-map CASE` (same options): the two
-# JSON documents must be equal (every key and value; only the run time "seconds" may differ), with
+# JSON documents must be equal (every key and value; only the run time "elapsed_s" may differ), with
 # the map keys present and a non-empty grid. Then the plain `bhadyn lateral-map CASE --json`
 # must still be the lateral vibration map: exactly its five top-level keys, none of the map's.
 #   cmake -DBHADYN=<exe> -DCASE=<case.json> -DARGS=<a|b|...> -DOUT=<dir> -P compare_forced_map.cmake
@@ -38,8 +38,8 @@ string(JSON n_cells LENGTH "${ja}" rows 0 max_dynamic_bending_moment_nm)
 if(NOT n_cells EQUAL n_rpm)
   message(FATAL_ERROR "row 0 has ${n_cells} moments for ${n_rpm} rpm columns")
 endif()
-string(JSON ja REMOVE "${ja}" seconds)
-string(JSON jb REMOVE "${jb}" seconds)
+string(JSON ja REMOVE "${ja}" elapsed_s)
+string(JSON jb REMOVE "${jb}" elapsed_s)
 string(JSON same EQUAL "${ja}" "${jb}")
 if(NOT same)
   # Name the first differing key.

@@ -134,3 +134,33 @@ bhadyn_cli_test(cli.options.forced_units 0 ARGS forced
                 ENV ${bhadyn_example_env})
 bhadyn_cli_test(cli.options.help_states_bare_units 0 ARGS forced --help
                 STDOUT "--bit-force.*a bare number is in N.*--threshold.*a bare number is in N\\.m")
+
+# Help and docs agree both ways (issue 16 item 5): tests/cli/help_docs.cmake.
+add_test(NAME cli.help_matches_docs
+         COMMAND ${CMAKE_COMMAND} -DBHADYN=$<TARGET_FILE:bhadyn> -DSOURCE=${PROJECT_SOURCE_DIR}
+                 -DGUI=${BHADYN_BUILD_GUI} -P ${PROJECT_SOURCE_DIR}/tests/cli/help_docs.cmake)
+set_tests_properties(cli.help_matches_docs PROPERTIES LABELS cli)
+
+# Exit codes, one table for every command (README.md, docs/file-format.md "Exit codes", the
+# `bhadyn --help` footer). 0: cli.check.small_case; 3: cli.critical_speeds.buckled
+# (tests/basic); 130: SimulateCli.* (tests/report/simulate_cli_test.cpp). 2 and 1 here:
+bhadyn_cli_test(cli.exit.help_lists_the_codes 0 ARGS --help
+                STDOUT "Exit codes:.*0 +finished.*1 +an output could not be written.*2 +bad input or usage.*3 +numerical failure.*130 +interrupted")
+bhadyn_cli_test(cli.exit.unknown_command 2 ARGS critical-speed ${bhadyn_cli_data}/cli_small_case.json
+                STDERR "unknown command 'critical-speed' \\(did you mean 'critical-speeds'\\?\\)")
+bhadyn_cli_test(cli.exit.unknown_command_help 2 ARGS no-such-command --help
+                STDERR "unknown command 'no-such-command'; 'bhadyn --help' lists the commands")
+bhadyn_cli_test(cli.exit.unknown_option 2 ARGS check ${bhadyn_cli_data}/cli_small_case.json --no-such
+                OUTPUT "--no-such")
+bhadyn_cli_test(cli.exit.bad_tool_library_ref 2 ARGS check
+                ${PROJECT_SOURCE_DIR}/examples/motor-6.75in-near-vertical.json
+                STDERR "bha\\[0\\]\\.ref: unknown tool-library id \"bit-pdc-8.5in-6b\" \\(the library has 0 entries.*it is read from \\$BHADYN_TOOL_LIBRARY, else from the tool_library folder")
+# An output that cannot be written is 1, not the bad-input 2: --csv onto an existing file (the
+# survey CSV of these tests is never touched: the folder cannot be created), --json into a folder
+# that does not exist.
+bhadyn_cli_test(cli.exit.csv_onto_a_file 1 ARGS natfreq ${bhadyn_cli_data}/cli_small_case.json
+                --csv ${bhadyn_cli_data}/cli_survey.csv
+                STDERR "error: cannot write the output: .*cli_survey.csv: [A-Za-z ]+")
+bhadyn_cli_test(cli.exit.json_into_missing_folder 1 ARGS check ${bhadyn_cli_data}/cli_small_case.json
+                --json ${CMAKE_CURRENT_BINARY_DIR}/no_such_folder/check.json
+                STDERR "error: cannot write the output: .*no_such_folder/check.json: cannot create a temporary file")

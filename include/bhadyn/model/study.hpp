@@ -39,6 +39,10 @@ double hole_diameter_at(const Study& study, double distance_from_bit);
 // survey, ranges). Throws InputError with the field path of the first problem.
 void validate(const Study& study);
 
+// Buoyed weight [N] of the laid-out string from the bit up to `up_to` [m] from the bit, along the
+// hole axis (w ds cos(inclination), soft string, no friction): the largest WOB that part can give.
+double axial_buoyed_weight(const Study& study, double up_to);
+
 // Things an engineer should know that do not stop an analysis ("BHA longer than the well",
 // "no stabilizer above the motor"), in plain words.
 std::vector<std::string> warnings(const Study& study);
