@@ -118,7 +118,8 @@ bhadyn_cli_test(cli.options.buckling_wob_not_a_force 2 ARGS buckling
                 ${PROJECT_SOURCE_DIR}/examples/motor-6.75in-near-vertical.json --wob "30 kN.m"
                 STDERR "option --wob: \"kN.m\" is a unit of moment, not of force.*bare number is in klbf"
                 ENV ${bhadyn_example_env})
-# The values arrive in SI: --threshold "20 kN.m" is 20000 N.m; --wob "10:20:10 klbf" rows are
+# The values arrive in SI (docs/validation.md "CLI options, input checks and outputs"):
+# --threshold "20 kN.m" is 20000 N.m; --wob "10:20:10 klbf" rows are
 # 10 and 20 klbf = 44482.216 and 88964.432 N (1 lbf = 4.4482216152605 N; 1e-6 relative);
 # --endurance-limit "30 ksi" is 30000 lbf/in2 = 206.84272e6 Pa (1e-6 relative). One rpm point.
 bhadyn_cli_test(cli.options.forced_map_units 0 ARGS forced-map

@@ -173,9 +173,10 @@ TEST(Quantity, FormatRoundTripsExactly) {
             0.0);
 }
 
-// Command-line options (issue 16): the same units as the case file, bare numbers in the unit the
-// option's --help states. Expected SI values typed from the definitions (1 lbf = 0.45359237 x
-// 9.80665 N, 1 ft = 0.3048 m, 1 in = 0.0254 m, 1 psi = 1 lbf/in2); tolerance 1e-12 relative.
+// Command-line options (issue 16; docs/validation.md "CLI options, input checks and outputs"): the
+// same units as the case file, bare numbers in the unit the option's --help states. Expected SI
+// values typed from the definitions (1 lbf = 0.45359237 x 9.80665 N, 1 ft = 0.3048 m, 1 in = 0.0254
+// m, 1 psi = 1 lbf/in2); tolerance 1e-12 relative.
 TEST(OptionQuantity, TakesUnitsAndBareNumbersInTheStatedUnit) {
   const double lbf = 0.45359237 * 9.80665;
   const auto near = [](double got, double want) { return std::abs(got - want) <= 1e-12 * want; };

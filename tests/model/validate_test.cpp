@@ -83,8 +83,8 @@ TEST(SilentLoss, HoleGapsAreWarned) {
     EXPECT_EQ(m.find("no hole section covers MD"), std::string::npos) << m;
 }
 
-// Impossible inputs stopped by `bhadyn check` (issue 16): each names its field and what is
-// expected.
+// Impossible inputs stopped by `bhadyn check` and hopeless ones warned (issue 16): each names its
+// field and what is expected. Numbers: docs/validation.md "CLI options, input checks and outputs".
 TEST(HopelessInputs, BitSmallerThanTheHoleAtTheBitIsWarned) {
   const auto bit_warning = [](const Study& s) {
     for (const std::string& m : warnings(s))
