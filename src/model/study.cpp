@@ -175,19 +175,34 @@ std::string bit_smaller_than_hole(const Study& study, double depth) {
          "; the bit drills the hole, so that section should have the bit's size (within 1/4 in)";
 }
 
-// Two hole sections over the same MD with different diameters: which wall holds is ambiguous.
+// Overlapping hole sections: over the overlap the wall is the section that starts deeper
+// (hole_section_at; a liner inside casing). That section must then be the narrower one, and two
+// sections that start at the same MD with different diameters are ambiguous.
 void validate_hole_overlaps(const Wellbore& well) {
   const auto& hs = well.hole_sections;
+  const auto name = [&](std::size_t k) {
+    return "hole[" + std::to_string(k) + "] \"" + hs[k].name + "\" (" + inches(hs[k].diameter) +
+           ")";
+  };
   for (std::size_t j = 0; j < hs.size(); ++j) {
     for (std::size_t i = 0; i < j; ++i) {
       const double top = std::max(hs[i].md_top, hs[j].md_top);
       const double bottom = std::min(hs[i].md_bottom, hs[j].md_bottom);
       if (bottom - top <= kFeatureMergeDistance || hs[i].diameter == hs[j].diameter) continue;
       std::ostringstream os;
-      os << "hole[" << j << "] \"" << hs[j].name << "\" overlaps hole[" << i << "] \"" << hs[i].name
-         << "\" from MD " << top << " to " << bottom
-         << " m with another diameter; give each MD one hole section";
-      require(false, "hole[" + std::to_string(j) + "].from", os.str());
+      if (std::abs(hs[i].md_top - hs[j].md_top) <= kFeatureMergeDistance) {
+        os << name(j) << " starts at the same MD as " << name(i)
+           << " with another diameter; give each MD one hole section";
+        require(false, "hole[" + std::to_string(j) + "].from", os.str());
+      }
+      const std::size_t inner = hs[j].md_top > hs[i].md_top ? j : i;
+      const std::size_t outer = inner == j ? i : j;
+      os << name(inner) << " is wider than " << name(outer) << ", which it overlaps from MD " << top
+         << " to " << bottom
+         << " m; over an overlap the wall is the section that starts deeper (a liner inside "
+            "casing), so it must be the narrower one";
+      require(hs[inner].diameter <= hs[outer].diameter,
+              "hole[" + std::to_string(inner) + "].diameter", os.str());
     }
   }
 }

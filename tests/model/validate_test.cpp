@@ -107,15 +107,24 @@ TEST(HopelessInputs, BitSmallerThanTheHoleAtTheBitIsWarned) {
   EXPECT_NE(bit_warning(s), "");
 }
 
-TEST(ImpossibleInputs, OverlappingHoleSectionsOfDifferentDiameters) {
+TEST(ImpossibleInputs, OverlappingHoleSections) {
   Study s = motor_study();
+  // A liner lap: the open hole starts inside the casing and is narrower there. Valid; the wall
+  // over the lap is the deeper-starting section.
   s.wellbore.hole_sections = {{0.0, 2000.0, 0.2245, true, 0.2, "casing"},
                               {1990.0, 3000.0, 0.2159, false, 0.25, "open hole"}};
-  expect_error(s, "hole[1].from", "overlaps hole[0] \"casing\" from MD 1990 to 2000 m");
-  s.wellbore.hole_sections[0].diameter = 0.2159;  // the same wall twice is not ambiguous
   EXPECT_NO_THROW(validate(s));
-  s.wellbore.hole_sections[0].diameter = 0.2245;
-  s.wellbore.hole_sections[1].md_top = 2000.0;  // touching sections are the normal case
+  EXPECT_EQ(hole_section_at(s.wellbore, 1995.0), &s.wellbore.hole_sections[1]);
+  // Wider than the casing it starts in: impossible.
+  s.wellbore.hole_sections[0].diameter = 0.2000;
+  expect_error(s, "hole[1].diameter",
+               "hole[1] \"open hole\" (8.5 in) is wider than hole[0] \"casing\" (7.874 in), which "
+               "it overlaps from MD 1990 to 2000 m");
+  // Two sections from the same MD with different diameters: ambiguous.
+  s.wellbore.hole_sections = {{0.0, 2000.0, 0.2245, true, 0.2, "casing"},
+                              {0.0, 3000.0, 0.2159, false, 0.25, "open hole"}};
+  expect_error(s, "hole[1].from", "starts at the same MD as hole[0]");
+  s.wellbore.hole_sections[0].diameter = 0.2159;  // the same wall twice is not ambiguous
   EXPECT_NO_THROW(validate(s));
 }
 
