@@ -89,3 +89,79 @@ foreach(t cli.simulate.json cli.simulate.csv_and_hdf5 cli.simulate.sensor_above_
         cli.simulate.bad_duration cli.simulate.bad_duration_unit)
   set_tests_properties(${t} PROPERTIES ENVIRONMENT BHADYN_TOOL_LIBRARY=${PROJECT_SOURCE_DIR}/tool_library)
 endforeach()
+
+# Units on the CLI options (issue 16): the same units as the case file; a bare number is in the
+# unit the option's --help states (N, N.m, MPa, kN, rpm for the forced options; the case's units
+# for buckling --wob and simulate). Bad values name the option and what was expected.
+set(bhadyn_example_env BHADYN_TOOL_LIBRARY=${PROJECT_SOURCE_DIR}/tool_library)
+bhadyn_cli_test(cli.options.bit_force_not_a_force 2 ARGS forced
+                ${PROJECT_SOURCE_DIR}/examples/motor-6.75in-near-vertical.json --bit-force abc
+                STDERR "option --bit-force: expected a force such as \"5 klbf\" or \"20 kN\" \\(a bare number is in N\\), got \"abc\""
+                ENV ${bhadyn_example_env})
+bhadyn_cli_test(cli.options.threshold_wrong_dimension 2 ARGS forced-map
+                ${PROJECT_SOURCE_DIR}/examples/motor-6.75in-near-vertical.json --threshold "3 kg"
+                STDERR "option --threshold: \"kg\" is a unit of mass, not of moment"
+                ENV ${bhadyn_example_env})
+bhadyn_cli_test(cli.options.endurance_unknown_unit 2 ARGS forced
+                ${PROJECT_SOURCE_DIR}/examples/motor-6.75in-near-vertical.json
+                --endurance-limit "30 kpsi" STDERR "option --endurance-limit: unknown unit \"kpsi\".*accepted units: .*ksi"
+                ENV ${bhadyn_example_env})
+bhadyn_cli_test(cli.options.negative_bit_force 2 ARGS forced
+                ${PROJECT_SOURCE_DIR}/examples/motor-6.75in-near-vertical.json --bit-force "-5 kN"
+                STDERR "option --bit-force: must not be negative"
+                ENV ${bhadyn_example_env})
+bhadyn_cli_test(cli.options.sweep_wrong_unit 2 ARGS forced-map
+                ${PROJECT_SOURCE_DIR}/examples/motor-6.75in-near-vertical.json --wob "10:40:5 ft"
+                STDERR "option --wob: \"ft\" is a unit of length, not of force"
+                ENV ${bhadyn_example_env})
+bhadyn_cli_test(cli.options.buckling_wob_not_a_force 2 ARGS buckling
+                ${PROJECT_SOURCE_DIR}/examples/motor-6.75in-near-vertical.json --wob "30 kN.m"
+                STDERR "option --wob: \"kN.m\" is a unit of moment, not of force.*bare number is in klbf"
+                ENV ${bhadyn_example_env})
+# The values arrive in SI (docs/validation.md "CLI options, input checks and outputs"):
+# --threshold "20 kN.m" is 20000 N.m; --wob "10:20:10 klbf" rows are
+# 10 and 20 klbf = 44482.216 and 88964.432 N (1 lbf = 4.4482216152605 N; 1e-6 relative);
+# --endurance-limit "30 ksi" is 30000 lbf/in2 = 206.84272e6 Pa (1e-6 relative). One rpm point.
+bhadyn_cli_test(cli.options.forced_map_units 0 ARGS forced-map
+                ${PROJECT_SOURCE_DIR}/examples/motor-6.75in-near-vertical.json --rpm "60:60:1 rpm"
+                --wob "10:20:10 klbf" --threshold "20 kN.m" --json -
+                JSON moment_threshold_nm 19999.99 20000.01 rows.0.wob_n 44482.17 44482.26
+                     rows.1.wob_n 88964.34 88964.52 rpm.0 59.99999 60.00001
+                ENV ${bhadyn_example_env})
+bhadyn_cli_test(cli.options.forced_units 0 ARGS forced
+                ${PROJECT_SOURCE_DIR}/examples/motor-6.75in-near-vertical.json --rpm "1:1:1 Hz"
+                --endurance-limit "30 ksi" --bit-force "5 klbf" --no-profiles --json -
+                JSON endurance_limit_pa 206842512 206842926 rpm.0 59.99999 60.00001
+                ENV ${bhadyn_example_env})
+bhadyn_cli_test(cli.options.help_states_bare_units 0 ARGS forced --help
+                STDOUT "--bit-force.*a bare number is in N.*--threshold.*a bare number is in N\\.m")
+
+# Help and docs agree both ways (issue 16 item 5): tests/cli/help_docs.cmake.
+add_test(NAME cli.help_matches_docs
+         COMMAND ${CMAKE_COMMAND} -DBHADYN=$<TARGET_FILE:bhadyn> -DSOURCE=${PROJECT_SOURCE_DIR}
+                 -DGUI=${BHADYN_BUILD_GUI} -P ${PROJECT_SOURCE_DIR}/tests/cli/help_docs.cmake)
+set_tests_properties(cli.help_matches_docs PROPERTIES LABELS cli)
+
+# Exit codes, one table for every command (README.md, docs/file-format.md "Exit codes", the
+# `bhadyn --help` footer). 0: cli.check.small_case; 3: cli.critical_speeds.buckled
+# (tests/basic); 130: SimulateCli.* (tests/report/simulate_cli_test.cpp). 2 and 1 here:
+bhadyn_cli_test(cli.exit.help_lists_the_codes 0 ARGS --help
+                STDOUT "Exit codes:.*0 +finished.*1 +an output could not be written.*2 +bad input or usage.*3 +numerical failure.*130 +interrupted")
+bhadyn_cli_test(cli.exit.unknown_command 2 ARGS critical-speed ${bhadyn_cli_data}/cli_small_case.json
+                STDERR "unknown command 'critical-speed' \\(did you mean 'critical-speeds'\\?\\)")
+bhadyn_cli_test(cli.exit.unknown_command_help 2 ARGS no-such-command --help
+                STDERR "unknown command 'no-such-command'; 'bhadyn --help' lists the commands")
+bhadyn_cli_test(cli.exit.unknown_option 2 ARGS check ${bhadyn_cli_data}/cli_small_case.json --no-such
+                OUTPUT "--no-such")
+bhadyn_cli_test(cli.exit.bad_tool_library_ref 2 ARGS check
+                ${PROJECT_SOURCE_DIR}/examples/motor-6.75in-near-vertical.json
+                STDERR "bha\\[0\\]\\.ref: unknown tool-library id \"bit-pdc-8.5in-6b\" \\(the library has 0 entries.*it is read from \\$BHADYN_TOOL_LIBRARY, else from the tool_library folder")
+# An output that cannot be written is 1, not the bad-input 2: --csv onto an existing file (the
+# survey CSV of these tests is never touched: the folder cannot be created), --json into a folder
+# that does not exist.
+bhadyn_cli_test(cli.exit.csv_onto_a_file 1 ARGS natfreq ${bhadyn_cli_data}/cli_small_case.json
+                --csv ${bhadyn_cli_data}/cli_survey.csv
+                STDERR "error: cannot write the output: .*cli_survey.csv: [A-Za-z ]+")
+bhadyn_cli_test(cli.exit.json_into_missing_folder 1 ARGS check ${bhadyn_cli_data}/cli_small_case.json
+                --json ${CMAKE_CURRENT_BINARY_DIR}/no_such_folder/check.json
+                STDERR "error: cannot write the output: .*no_such_folder/check.json: cannot create a temporary file")
