@@ -34,6 +34,7 @@ ForcedOptions ForcedOptions::from_study(const model::Study& study) {
   o.bit_force_amplitude = f.bit_force_amplitude;
   o.endurance_limit = f.endurance_limit;
   o.moment_threshold = f.moment_threshold;
+  o.blade_on_wall = study.analysis.modal.blade_on_wall;
   return o;
 }
 

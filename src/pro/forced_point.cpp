@@ -31,13 +31,24 @@ double lag(Complex x) {
 
 }  // namespace
 
+std::vector<NodeSupport> node_supports(int node_count, const ModalSupports& supports) {
+  std::vector<NodeSupport> out(node_count, NodeSupport::kFree);
+  for (int i : supports.sliding_nodes)
+    out[i] = NodeSupport::kSliding;
+  for (int i : supports.pinned_nodes)
+    out[i] = NodeSupport::kPinned;
+  for (int i : supports.off_wall_pins)
+    out[i] = NodeSupport::kPinnedOffWall;
+  return out;
+}
+
 ForcedLinearisation linearise_for_forced(const StaticModel& model, const Eigen::VectorXd& state,
                                          std::vector<ContactResponse> contacts,
-                                         std::vector<double> support_stiffness) {
+                                         std::vector<NodeSupport> supports) {
   ForcedLinearisation lin;
   lin.model = &model;
   lin.contacts = std::move(contacts);
-  lin.support_stiffness = std::move(support_stiffness);
+  lin.supports = std::move(supports);
   const fem::Mesh& mesh = model.mesh();
   const std::vector<double>& axial = model.axial_force_estimate();
   lin.element_tangents.resize(mesh.elements.size());
@@ -120,7 +131,7 @@ std::vector<Vector12cd> ForcedPointBuilder::end_forces(const HarmonicLoad& load,
 }
 
 ForcedHarmonic ForcedPointBuilder::add(const HarmonicLoad& load, const Eigen::VectorXcd& u,
-                                       double residual) {
+                                       const Eigen::VectorXcd& reaction, double residual) {
   const StaticModel& model = *lin_.model;
   const fem::Mesh& mesh = model.mesh();
   const int n = mesh.node_count();
@@ -150,12 +161,14 @@ ForcedHarmonic ForcedPointBuilder::add(const HarmonicLoad& load, const Eigen::Ve
     nd.shear_amplitude += ellipse_amplitude(f(0), f(1));
     nd.axial_force_amplitude += std::abs(f(2));
     nd.torque_amplitude += std::abs(f(5));
-    const ContactResponse& cr = lin_.contacts[i];
-    if (model.contact_points()[i].active && cr.in_contact()) {
-      const Vector6cd fc = cr.tangent.cast<Complex>() * u.segment<2>(6 * i);
+    if (lin_.supports[i] != NodeSupport::kFree) {
+      // Dynamic force of the wall (or the blade held off it) on the string: the reaction of
+      // the held directions, plus at a sliding node the tangent's F_n / rho round the wall
+      // (its penalty part along n does not act: the motion there is round the wall).
+      const ContactResponse& cr = lin_.contacts[i];
+      const Eigen::Vector2cd spring = cr.tangent.topRows<2>().cast<Complex>() * u.segment<2>(6 * i);
+      const Eigen::Vector2cd fc = reaction.segment<2>(6 * i) - spring;
       nd.contact_force_amplitude += ellipse_amplitude(fc(0), fc(1));
-    } else if (lin_.support_stiffness[i] > 0.0) {
-      nd.contact_force_amplitude += lin_.support_stiffness[i] * ellipse_amplitude(a, b);
     }
     if (mesh.components[mesh.nodes[i].component].in_bha) {
       h.max_bending_moment = std::max(h.max_bending_moment, moment[i]);
@@ -207,7 +220,7 @@ void ForcedPointBuilder::linearity(int i, ForcedNode& nd, ForcedPoint& pt) const
     dynamic = nd.contact_force_amplitude;
     reference = cr.normal_force;
     worst = &pt.contact_force;
-  } else if (cp.active && cp.clearance > 0.0 && lin_.support_stiffness[i] == 0.0) {
+  } else if (cp.active && cp.clearance > 0.0 && lin_.supports[i] == NodeSupport::kFree) {
     nd.linearity_measure = LinearityMeasure::kClearance;
     dynamic = nd.displacement_amplitude;
     reference = cp.clearance;

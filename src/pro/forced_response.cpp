@@ -14,6 +14,7 @@
 #include "bhadyn/pro/forced_point.hpp"
 #include "bhadyn/pro/forced_solver.hpp"
 #include "bhadyn/pro/modal.hpp"
+#include "bhadyn/pro/modal_supports.hpp"
 
 namespace bhadyn::pro {
 
@@ -140,36 +141,6 @@ std::vector<std::string> linearity_notes(const ForcedResult& r) {
   return out;
 }
 
-// Dynamic stiffness: the static tangent plus, by default, the stabilizer blades that are not in
-// static contact as lateral supports (docs/theory/forced.md section 4).
-struct DynamicStiffness {
-  fem::SparseMatrix matrix;
-  std::vector<double> support;  // [N/m] per node
-  int supports = 0;
-};
-
-DynamicStiffness dynamic_stiffness(const StaticModel& model, const ModelEvaluation& ev,
-                                   const ForcedOptions& options) {
-  const fem::Mesh& mesh = model.mesh();
-  DynamicStiffness k;
-  k.matrix = ev.tangent;
-  k.support.assign(mesh.node_count(), 0.0);
-  if (!options.stabilizers_as_supports) return k;
-  fem::TripletAssembler sup(model.dof_count());
-  for (int i = 0; i < mesh.node_count(); ++i) {
-    const ContactPoint& cp = model.contact_points()[i];
-    if (!cp.active || ev.contacts[i].in_contact() || !mesh.nodes[i].has(fem::kNodeBladeCentre)) {
-      continue;
-    }
-    sup.add_diagonal(6 * i, cp.stiffness);
-    sup.add_diagonal(6 * i + 1, cp.stiffness);
-    k.support[i] = cp.stiffness;
-    ++k.supports;
-  }
-  if (k.supports > 0) k.matrix += sup.build();
-  return k;
-}
-
 // Modes about the same state: the critical speeds the resonance peaks are compared with.
 void add_modes(ForcedResult& res, const model::Study& study, const ForcedOptions& options) {
   std::string bit_label;
@@ -179,6 +150,8 @@ void add_modes(ForcedResult& res, const model::Study& study, const ForcedOptions
   ModalOptions mo;
   mo.statics = options.statics;
   mo.mode_count = options.mode_count;
+  mo.blade_on_wall = options.blade_on_wall;  // the harmonic system's supports
+  mo.blades_off_wall_pinned = options.stabilizers_as_supports;
   const ModalResult modal =
       modal_about_state(res.statics, mo, std::max(res.bit_multiple, 0), bit_label);
   res.modal_seconds = seconds_since(t0);
@@ -195,16 +168,16 @@ void add_modes(ForcedResult& res, const model::Study& study, const ForcedOptions
 class SweepSolvers {
  public:
   SweepSolvers(fem::SparseMatrix stiffness, fem::SparseMatrix mass, const DampingMatrices& damping,
-               const fem::DofConstraints& constraints, bool rotating)
+               HarmonicBasis basis, bool rotating)
       : stiffness_(std::move(stiffness)),
         mass_(std::move(mass)),
         damping_(damping),
-        constraints_(constraints),
+        basis_(std::move(basis)),
         rotating_(rotating) {}
   HarmonicSolver& for_load(const HarmonicLoad& load) {
     std::unique_ptr<HarmonicSolver>& s = load.prescribed_dof >= 0 ? prescribed_ : plain_;
     if (!s) {
-      s = std::make_unique<HarmonicSolver>(stiffness_, mass_, damping_, constraints_, rotating_,
+      s = std::make_unique<HarmonicSolver>(stiffness_, mass_, damping_, basis_, rotating_,
                                            load.prescribed_dof);
     }
     return *s;
@@ -213,12 +186,14 @@ class SweepSolvers {
     return (plain_ ? plain_->factorizations() : 0) +
            (prescribed_ ? prescribed_->factorizations() : 0);
   }
-  int free_count() const { return plain_ ? plain_->free_count() : constraints_.free_count(); }
+  int free_count() const {
+    return plain_ ? plain_->free_count() : static_cast<int>(basis_.basis.cols());
+  }
 
  private:
   fem::SparseMatrix stiffness_, mass_;
   const DampingMatrices& damping_;
-  const fem::DofConstraints& constraints_;
+  HarmonicBasis basis_;
   bool rotating_ = true;
   std::unique_ptr<HarmonicSolver> plain_, prescribed_;
 };
@@ -241,16 +216,16 @@ void sweep(ForcedResult& res, const ForcedLinearisation& lin, SweepSolvers solve
     ForcedPointBuilder builder(lin, res.connections, pt.string_speed);
     for (const HarmonicLoad& load :
          harmonic_loads(res.statics.model, sources, options, pt.string_speed)) {
-      Eigen::VectorXcd u;
+      Eigen::VectorXcd u, reaction;
       const auto t_solve = Clock::now();
-      const SolveReport rep = solvers.for_load(load).solve(load, pt.string_speed, u);
+      const SolveReport rep = solvers.for_load(load).solve(load, pt.string_speed, u, &reaction);
       res.solve_seconds += seconds_since(t_solve);
       if (!rep.ok()) {
         pt.status = rep.status;
         pt.message = rep.message;
         break;
       }
-      pt.harmonics.push_back(builder.add(load, u, rep.last_residual));
+      pt.harmonics.push_back(builder.add(load, u, reaction, rep.last_residual));
     }
     if (!pt.ok()) {
       if (failed++ == 0) first_failure = pt.message;
@@ -386,9 +361,12 @@ ForcedResult forced_about_state(StaticsResult statics, const model::Study& study
   }
   const StaticModel& model = res.statics.model;
   ModelEvaluation ev = model.evaluate(res.statics.state, 1.0, true, false);
-  DynamicStiffness k = dynamic_stiffness(model, ev, options);
-  if (k.supports > 0) {
-    res.notes.push_back(std::to_string(k.supports) +
+  // The k -> inf supports of the modal step (docs/theory/forced.md 4): independent of the
+  // statics' contact penalty.
+  const ModalSupports supports =
+      modal_supports(model, ev.contacts, options.blade_on_wall, options.stabilizers_as_supports);
+  if (!supports.off_wall_pins.empty()) {
+    res.notes.push_back(std::to_string(supports.off_wall_pins.size()) +
                         " stabilizer blade node(s) not in static contact held as lateral "
                         "supports (stabilizers_as_supports)");
   }
@@ -401,12 +379,14 @@ ForcedResult forced_about_state(StaticsResult statics, const model::Study& study
   describe_sources(sources, options, res.units, res.excitations);
   if (res.excitations.empty()) return res;  // verdict(): nothing excites the model
   const ForcedLinearisation lin =
-      linearise_for_forced(model, res.statics.state, std::move(ev.contacts), k.support);
+      linearise_for_forced(model, res.statics.state, std::move(ev.contacts),
+                           node_supports(model.mesh().node_count(), supports));
   res.connections = find_connections(res.statics);
-  sweep(res, lin,
-        SweepSolvers(k.matrix, model.mass(), damping, model.constraints(),
-                     options.rotating_internal_damping),
-        sources);
+  sweep(
+      res, lin,
+      SweepSolvers(std::move(ev.tangent), model.mass(), damping,
+                   support_basis(model.constraints(), supports), options.rotating_internal_damping),
+      sources);
   return res;
 }
 

@@ -1,5 +1,6 @@
 #include "bhadyn/pro/forced_solver.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -46,33 +47,95 @@ ComplexSparse forward_whirl_projector(int dof_count) {
   return p;
 }
 
+HarmonicBasis constraint_basis(const fem::DofConstraints& constraints) {
+  HarmonicBasis b;
+  const std::vector<int>& free = constraints.free_dofs();
+  std::vector<Eigen::Triplet<double>> t;
+  t.reserve(free.size());
+  for (std::size_t r = 0; r < free.size(); ++r)
+    t.emplace_back(free[r], static_cast<int>(r), 1.0);
+  b.basis.resize(constraints.dof_count(), static_cast<Eigen::Index>(free.size()));
+  b.basis.setFromTriplets(t.begin(), t.end());
+  return b;
+}
+
+HarmonicBasis support_basis(const fem::DofConstraints& constraints, const ModalSupports& supports) {
+  HarmonicBasis b;
+  const std::vector<int>& free = constraints.free_dofs();
+  std::vector<Eigen::Triplet<double>> t;
+  t.reserve(supports.basis.nonZeros());
+  for (int c = 0; c < supports.basis.outerSize(); ++c) {
+    for (fem::SparseMatrix::InnerIterator it(supports.basis, c); it; ++it)
+      t.emplace_back(free[it.row()], c, it.value());
+  }
+  b.basis.resize(constraints.dof_count(), supports.basis.cols());
+  b.basis.setFromTriplets(t.begin(), t.end());
+  b.held_nodes = supports.pinned_nodes;
+  b.held_nodes.insert(b.held_nodes.end(), supports.sliding_nodes.begin(),
+                      supports.sliding_nodes.end());
+  std::sort(b.held_nodes.begin(), b.held_nodes.end());
+  return b;
+}
+
 HarmonicSolver::HarmonicSolver(const fem::SparseMatrix& stiffness, const fem::SparseMatrix& mass,
                                const DampingMatrices& damping,
                                const fem::DofConstraints& constraints,
                                bool rotating_internal_damping, int prescribed_dof,
                                bool allow_banded)
-    : dof_count_(constraints.dof_count()),
+    : HarmonicSolver(stiffness, mass, damping, constraint_basis(constraints),
+                     rotating_internal_damping, prescribed_dof, allow_banded) {
+  BHADYN_ASSERT(prescribed_dof < 0 || !constraints.is_fixed(prescribed_dof),
+                "prescribed DOF " << prescribed_dof << " is fixed by the model");
+}
+
+HarmonicSolver::HarmonicSolver(const fem::SparseMatrix& stiffness, const fem::SparseMatrix& mass,
+                               const DampingMatrices& damping, const HarmonicBasis& basis,
+                               bool rotating_internal_damping, int prescribed_dof,
+                               bool allow_banded)
+    : dof_count_(static_cast<int>(basis.basis.rows())),
       prescribed_(prescribed_dof),
       rotating_(rotating_internal_damping),
       eta_(damping.loss_factor) {
   BHADYN_ASSERT(stiffness.rows() == dof_count_ && mass.rows() == dof_count_,
                 "matrix size " << stiffness.rows() << " vs " << dof_count_);
   BHADYN_ASSERT(prescribed_ < dof_count_);
-  BHADYN_ASSERT(prescribed_ < 0 || !constraints.is_fixed(prescribed_),
-                "prescribed DOF " << prescribed_ << " is fixed by the model");
-  reduced_.assign(dof_count_, -1);
-  for (int g : constraints.free_dofs()) {
-    if (g == prescribed_) continue;
-    reduced_[g] = static_cast<int>(free_.size());
-    free_.push_back(g);
+  // The unknowns: the basis columns, without the prescribed DOF's (a unit column the basis
+  // keeps as it is).
+  std::vector<Eigen::Triplet<Complex>> bt;
+  int unknowns = 0;
+  bool prescribed_kept = prescribed_ < 0;
+  for (int c = 0; c < basis.basis.outerSize(); ++c) {
+    bool is_prescribed = false;
+    int entries = 0;
+    for (fem::SparseMatrix::InnerIterator it(basis.basis, c); it; ++it) {
+      ++entries;
+      is_prescribed = is_prescribed || it.row() == prescribed_;
+    }
+    if (is_prescribed) {
+      BHADYN_ASSERT(entries == 1, "prescribed DOF " << prescribed_ << " is not kept by the basis");
+      prescribed_kept = true;
+      continue;
+    }
+    for (fem::SparseMatrix::InnerIterator it(basis.basis, c); it; ++it)
+      bt.emplace_back(unknowns, static_cast<int>(it.row()), it.value());
+    ++unknowns;
   }
-  const int nf = static_cast<int>(free_.size());
-  std::vector<Eigen::Triplet<Complex>> st;
-  for (int r = 0; r < nf; ++r)
-    st.emplace_back(r, free_[r], 1.0);
+  BHADYN_ASSERT(prescribed_kept, "prescribed DOF " << prescribed_ << " is held or fixed");
+  const int nf = unknowns;
   ComplexSparse s(nf, dof_count_);
-  s.setFromTriplets(st.begin(), st.end());
-  const ComplexSparse st_t = s.transpose();
+  s.setFromTriplets(bt.begin(), bt.end());
+  to_unknowns_ = s;
+  to_full_ = s.transpose();
+  const ComplexSparse& st_t = to_full_;
+  for (int node : basis.held_nodes) {
+    held_dofs_.push_back(6 * node);
+    held_dofs_.push_back(6 * node + 1);
+  }
+  std::vector<Eigen::Triplet<Complex>> ht;
+  for (std::size_t r = 0; r < held_dofs_.size(); ++r)
+    ht.emplace_back(static_cast<int>(r), held_dofs_[r], 1.0);
+  ComplexSparse held(static_cast<Eigen::Index>(held_dofs_.size()), dof_count_);
+  held.setFromTriplets(ht.begin(), ht.end());
 
   const ComplexSparse p_plus = forward_whirl_projector(dof_count_);
   ComplexSparse identity(dof_count_, dof_count_);
@@ -89,6 +152,7 @@ HarmonicSolver::HarmonicSolver(const fem::SparseMatrix& stiffness, const fem::Sp
     BHADYN_ASSERT(full[k].rows() == dof_count_ && full[k].cols() == dof_count_,
                   "term " << k << " has size " << full[k].rows());
     reduced[k] = s * full[k] * st_t;
+    held_rows_[k] = held * full[k];
   }
   pattern_ = reduced[0];
   for (int k = 1; k < 6; ++k)
@@ -104,12 +168,7 @@ HarmonicSolver::HarmonicSolver(const fem::SparseMatrix& stiffness, const fem::Sp
   if (prescribed_ >= 0) {
     Eigen::VectorXcd* cols[6] = {&pk_, &pm_, &pcv_, &pcs_, &phm_, &php_};
     for (int k = 0; k < 6; ++k) {
-      Eigen::VectorXcd col = Eigen::VectorXcd::Zero(nf);
-      for (ComplexSparse::InnerIterator it(full[k], prescribed_); it; ++it) {
-        const int r = reduced_[it.row()];
-        if (r >= 0) col(r) += it.value();
-      }
-      *cols[k] = col;
+      *cols[k] = s * Eigen::VectorXcd(full[k].col(prescribed_));
     }
   }
   a_ = pattern_;
@@ -137,7 +196,7 @@ HarmonicSolver::HarmonicSolver(const fem::SparseMatrix& stiffness, const fem::Sp
 }
 
 bool HarmonicSolver::band_factor(std::string& message) {
-  const int n = static_cast<int>(free_.size());
+  const int n = free_count();
   double scale = 0.0;
   for (const Complex& v : band_)
     scale = std::max(scale, std::abs(v.real()) + std::abs(v.imag()));
@@ -161,7 +220,7 @@ bool HarmonicSolver::band_factor(std::string& message) {
 }
 
 void HarmonicSolver::band_solve(Eigen::VectorXcd& b) const {
-  const int n = static_cast<int>(free_.size());
+  const int n = free_count();
   const lapack_int info = LAPACKE_zgbtrs_work(LAPACK_COL_MAJOR, 'N', n, kl_, ku_, 1, band_.data(),
                                               ldab_, pivots_.data(), b.data(), n);
   BHADYN_ASSERT(info == 0, "zgbtrs: illegal argument " << -info);
@@ -175,7 +234,8 @@ ComplexSparse HarmonicSolver::on_pattern(const ComplexSparse& a) const {
   return out;
 }
 
-SolveReport HarmonicSolver::solve(const HarmonicLoad& load, double omega_s, Eigen::VectorXcd& u) {
+SolveReport HarmonicSolver::solve(const HarmonicLoad& load, double omega_s, Eigen::VectorXcd& u,
+                                  Eigen::VectorXcd* reaction) {
   SolveReport rep;
   const double w = load.frequency;
   BHADYN_ASSERT(w > 0.0, "harmonic frequency " << w);
@@ -222,10 +282,7 @@ SolveReport HarmonicSolver::solve(const HarmonicLoad& load, double omega_s, Eige
       return rep;
     }
   }
-  const int nf = static_cast<int>(free_.size());
-  Eigen::VectorXcd rhs(nf);
-  for (int r = 0; r < nf; ++r)
-    rhs(r) = load.force(free_[r]);
+  Eigen::VectorXcd rhs = to_unknowns_ * load.force;
   if (prescribed_ >= 0) {
     const Complex up = load.prescribed_value;
     rhs -= up * (ck * pk_ + cm * pm_ + cv * pcv_ + cs * pcs_ + chm * phm_ + chp * php_);
@@ -250,10 +307,19 @@ SolveReport HarmonicSolver::solve(const HarmonicLoad& load, double omega_s, Eige
     rep.message = os.str();
     return rep;
   }
-  u = Eigen::VectorXcd::Zero(dof_count_);
-  for (int r = 0; r < nf; ++r)
-    u(free_[r]) = x(r);
+  u = to_full_ * x;
   if (prescribed_ >= 0) u(prescribed_) = load.prescribed_value;
+  if (reaction) {
+    // A U - F at the held lateral DOFs (the rest of the residual is zero by construction).
+    reaction->setZero(dof_count_);
+    if (!held_dofs_.empty()) {
+      const Eigen::VectorXcd r = ck * (held_rows_[0] * u) + cm * (held_rows_[1] * u) +
+                                 cv * (held_rows_[2] * u) + cs * (held_rows_[3] * u) +
+                                 chm * (held_rows_[4] * u) + chp * (held_rows_[5] * u);
+      for (std::size_t k = 0; k < held_dofs_.size(); ++k)
+        (*reaction)(held_dofs_[k]) = r(static_cast<Eigen::Index>(k)) - load.force(held_dofs_[k]);
+    }
+  }
   return rep;
 }
 

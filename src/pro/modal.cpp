@@ -104,7 +104,7 @@ ModalResult modal_about_state(StaticsResult statics, const ModalOptions& options
   res.mass = model.mass();
   res.supports = modal_supports(
       model, options.contact_stiffness ? ev.contacts : std::vector<ContactResponse>{},
-      options.blade_on_wall);
+      options.blade_on_wall, options.blades_off_wall_pinned);
   const fem::SparseMatrix k = res.supports.project(model, res.stiffness);
   const fem::SparseMatrix m = res.supports.project(model, res.mass);
   res.free_dof_count = static_cast<int>(k.rows());

@@ -21,18 +21,26 @@ bool is_blade_node(const fem::Mesh& mesh, int i) {
 }
 
 ModalSupports modal_supports(const StaticModel& model, const std::vector<ContactResponse>& contacts,
-                             BladeOnWall blades) {
+                             BladeOnWall blades, bool blades_off_wall_pinned) {
   ModalSupports s;
   const fem::DofConstraints& bc = model.constraints();
   const fem::Mesh& mesh = model.mesh();
   const int n = mesh.node_count();
   // Per node: 0 = free, 1 = sliding, 2 = pinned.
   std::vector<int> kind(n, 0);
-  for (int i = 0; i < n && i < static_cast<int>(contacts.size()); ++i) {
+  for (int i = 0; i < n; ++i) {
     const ContactPoint& cp = model.contact_points()[i];
-    if (!cp.active || !contacts[i].in_contact()) continue;
     // Only a node whose two lateral motions are both free in the statics.
-    if (bc.is_fixed(6 * i) || bc.is_fixed(6 * i + 1)) continue;
+    if (!cp.active || bc.is_fixed(6 * i) || bc.is_fixed(6 * i + 1)) continue;
+    const bool touching = i < static_cast<int>(contacts.size()) && contacts[i].in_contact();
+    if (!touching) {
+      if (blades_off_wall_pinned && mesh.nodes[i].has(fem::kNodeBladeCentre)) {
+        kind[i] = 2;
+        s.pinned_nodes.push_back(i);
+        s.off_wall_pins.push_back(i);
+      }
+      continue;
+    }
     const bool gauge = cp.clearance <= cp.smoothing;
     const bool pinned = gauge || (blades == BladeOnWall::kPinned && is_blade_node(mesh, i));
     kind[i] = pinned ? 2 : 1;

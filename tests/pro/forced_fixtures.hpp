@@ -5,8 +5,10 @@
 // span). Axial weight is switched off so that the span carries no axial force (reference.md 2.5).
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 #include <complex>
+#include <vector>
 
 #include "bhadyn/model/study.hpp"
 #include "bhadyn/model/units.hpp"
@@ -173,6 +175,85 @@ inline double turning_kink_moment(double ei, double m, double length, double c, 
   const Eigen::Vector4d seg =
       x < c ? Eigen::Vector4d(coef.head<4>()) : Eigen::Vector4d(coef.tail<4>());
   return ei * basis(x, 2).dot(seg);
+}
+
+}  // namespace bhadyn::test
+
+namespace bhadyn::test {
+
+// Uniform Euler-Bernoulli beam on [0, L], both ends free, on rigid pins at `pins` (interior), a
+// harmonic point load F0 at `a` (interior, not on a pin), undamped: the dynamic-stiffness
+// solution (docs/validation.md "Forced response: supports"). Between breakpoints (pins, load)
+// EI w'''' = m Omega^2 w, so on each segment w = A1 cos bx + A2 sin bx + A3 cosh bx + A4 sinh bx,
+// b^4 = m Omega^2 / EI. Conditions: free ends w'' = w''' = 0; at a pin w = 0 on both sides and
+// w', w'' continuous (the reaction is the jump of EI w'''); at the load w, w', w'' continuous and
+// EI (w'''(a+) - w'''(a-)) = F0 (integrate EI w'''' - m Omega^2 w = F0 delta(x - a)). 4 unknowns
+// and 4 equations per segment. Returns {w(x), EI w''(x)}.
+struct BeamPoint {
+  double deflection = 0.0;  // [m]
+  double moment = 0.0;      // [N.m]
+};
+inline BeamPoint pinned_beam_response(double ei, double m, double length, std::vector<double> pins,
+                                      double a, double f0, double omega, double x) {
+  const double b = std::pow(m * omega * omega / ei, 0.25);
+  auto basis = [b](double s, int derivative) {
+    const double cs = std::cos(b * s), sn = std::sin(b * s), ch = std::cosh(b * s),
+                 sh = std::sinh(b * s);
+    Eigen::Vector4d v;
+    switch (derivative) {
+      case 0:
+        v << cs, sn, ch, sh;
+        break;
+      case 1:
+        v << -sn, cs, sh, ch;
+        break;
+      case 2:
+        v << -cs, -sn, ch, sh;
+        break;
+      default:
+        v << sn, -cs, sh, ch;
+        break;
+    }
+    return Eigen::Vector4d(v * std::pow(b, derivative));
+  };
+  std::vector<double> points = pins;
+  points.push_back(a);
+  std::sort(points.begin(), points.end());
+  const int segments = static_cast<int>(points.size()) + 1;
+  const int n = 4 * segments;
+  Eigen::MatrixXd k = Eigen::MatrixXd::Zero(n, n);
+  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(n);
+  int row = 0;
+  k.block<1, 4>(row++, 0) = basis(0.0, 2).transpose();
+  k.block<1, 4>(row++, 0) = basis(0.0, 3).transpose();
+  for (int j = 0; j + 1 < segments; ++j) {
+    const double p = points[j];
+    const int l = 4 * j, r = 4 * (j + 1);
+    if (p == a) {
+      for (int d = 0; d < 3; ++d) {
+        k.block<1, 4>(row, l) = -basis(p, d).transpose();
+        k.block<1, 4>(row++, r) = basis(p, d).transpose();
+      }
+      k.block<1, 4>(row, l) = -ei * basis(p, 3).transpose();
+      k.block<1, 4>(row, r) = ei * basis(p, 3).transpose();
+      rhs(row++) = f0;
+    } else {
+      k.block<1, 4>(row++, l) = basis(p, 0).transpose();
+      k.block<1, 4>(row++, r) = basis(p, 0).transpose();
+      for (int d = 1; d < 3; ++d) {
+        k.block<1, 4>(row, l) = -basis(p, d).transpose();
+        k.block<1, 4>(row++, r) = basis(p, d).transpose();
+      }
+    }
+  }
+  k.block<1, 4>(row++, n - 4) = basis(length, 2).transpose();
+  k.block<1, 4>(row++, n - 4) = basis(length, 3).transpose();
+  const Eigen::VectorXd coef = k.fullPivLu().solve(rhs);
+  int seg = 0;
+  while (seg + 1 < segments && x > points[seg])
+    ++seg;
+  const Eigen::Vector4d c = coef.segment<4>(4 * seg);
+  return {basis(x, 0).dot(c), ei * basis(x, 2).dot(c)};
 }
 
 }  // namespace bhadyn::test

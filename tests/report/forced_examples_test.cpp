@@ -51,13 +51,13 @@ MotorPeak motor_section_peak(const pro::ForcedResult& r) {
 }
 
 // Regression (numbers in docs/theory/forced.md, section 7): the example as shipped (bend turning
-// with the string + 7:8 rotor nutation, case sweep 20-180 rpm, default damping) and the same BHA
-// with an 8 3/8 in stabilizer pad on the motor housing at the rotor mass centre (18 ft above the
-// motor's lower end). The stabilizer takes the nutation force where it acts and halves the peak
-// dynamic bending moment in the motor. Golden values within 3 % (they depend on the static
-// state (contact penalty, Newton tolerance: re-record them when the statics model changes) and on
-// the mesh), the reduction
-// must be at least 30 %.
+// with the string + 7:8 rotor nutation, default damping) and the same BHA with an 8 3/8 in
+// stabilizer pad on the motor housing at the rotor mass centre (18 ft above the motor's lower
+// end), swept over 20-220 rpm (the case's 20-180 rpm ends below the motor-section resonance at
+// 193 rpm). The stabilizer takes the nutation force where it acts: the resonance leaves the
+// sweep and the peak dynamic bending moment in the motor falls by 59 %. Golden values within 3 %
+// (they depend on the static contact set (penalty, Newton tolerance: re-record them when the
+// statics model changes) and on the mesh); the reduction must be at least half.
 TEST(ForcedExamples, MotorTopStabilizerLowersMotorPeakMoment) {
   const model::Study base = io::load_study(kMotorCase);
   model::Study stabilized = base;
@@ -68,20 +68,21 @@ TEST(ForcedExamples, MotorTopStabilizerLowersMotorPeakMoment) {
     const model::Study& s = v == 0 ? base : stabilized;
     pro::ForcedOptions o = pro::ForcedOptions::from_study(s);
     o.mode_count = 0;
+    o.rpm = {20.0 * units::kRpm, 220.0 * units::kRpm, 200};
     const pro::ForcedResult r = pro::analyse_forced(s, o);
     ASSERT_TRUE(r.report.ok()) << r.report.message;
-    ASSERT_EQ(r.points.size(), 161u);
+    ASSERT_EQ(r.points.size(), 201u);
     peaks[v] = motor_section_peak(r);
     std::printf("%s: motor-section peak %.0f N.m at %.0f rpm, %.3f m from bit\n",
                 v == 0 ? "as shipped" : "with rotor stabilizer", peaks[v].moment, peaks[v].rpm,
                 peaks[v].at);
   }
-  // Re-recorded in issue 13 (linearised about the bend-free state, element inertia in the
-  // section forces): the as-shipped peak is at the sweep end.
-  EXPECT_NEAR(peaks[0].moment, 138015.0, 0.03 * 138015.0);
-  EXPECT_NEAR(peaks[0].rpm, 180.0, 2.0);
-  EXPECT_NEAR(peaks[1].moment, 63157.0, 0.03 * 63157.0);
-  EXPECT_LT(peaks[1].moment, 0.7 * peaks[0].moment);
+  // Re-recorded in issue 13 with the penalty-free supports (docs/theory/forced.md 4): the
+  // as-shipped peak is the resonance inside the sweep, not its flank at the sweep end.
+  EXPECT_NEAR(peaks[0].moment, 148572.0, 0.03 * 148572.0);
+  EXPECT_NEAR(peaks[0].rpm, 193.0, 2.0);
+  EXPECT_NEAR(peaks[1].moment, 61313.0, 0.03 * 61313.0);
+  EXPECT_LT(peaks[1].moment, 0.5 * peaks[0].moment);
 }
 
 std::string run(const std::string& args, int& rc) {
@@ -185,7 +186,8 @@ TEST(ForcedVerdict, SomeUpperBoundPointsAreWarnings) {
 // Nothing excites the rotary pendulum (no imbalance, bend, motor, bit force or point load):
 // forced says so at once, before any statics, with what to add, and sweeps no zeros.
 TEST(ForcedVerdict, NothingExcitesIsSaidAtOnce) {
-  const model::Study study = io::load_study(BHADYN_SOURCE_DIR "/examples/rotary-pendulum-12in.json");
+  const model::Study study =
+      io::load_study(BHADYN_SOURCE_DIR "/examples/rotary-pendulum-12in.json");
   const pro::ForcedOptions o = pro::ForcedOptions::from_study(study);
   EXPECT_TRUE(pro::forced_excitations(study, o).empty());
   const pro::ForcedResult r = pro::analyse_forced(study, o);

@@ -13,10 +13,13 @@
 #include <vector>
 
 #include "bhadyn/model/operating.hpp"
+#include "bhadyn/model/settings.hpp"
 #include "bhadyn/model/study.hpp"
 #include "bhadyn/pro/statics_options.hpp"
 
 namespace bhadyn::pro {
+
+using BladeOnWall = model::BladeOnWall;
 
 // How the structural (material) damping is modelled.
 enum class StructuralDamping {
@@ -72,11 +75,16 @@ struct ForcedOptions {
   double contact_damping = 0.0;   // [N.s/m] normal dashpot at each node in static wall contact
 
   // --- supports ---
+  // The harmonic system is solved in the k -> inf support basis of the modal step
+  // (modal_supports.hpp, docs/theory/forced.md 4): nodes in static wall contact are pinned or
+  // slide round the wall (blade_on_wall, pipe and joints always slide), independent of the
+  // statics' contact penalty.
+  BladeOnWall blade_on_wall = BladeOnWall::kPinned;  // analysis.modal.blade_on_wall
   // Stabilizer blades (and sleeves, reamer blocks) that are NOT in static wall contact still
   // hold the string once it vibrates: their clearance (a few mm) is far below the whirl amplitude
-  // at a resonance. true = such blade nodes get their contact stiffness in both lateral
-  // directions (a support, as the straight-hole model's stabilizer pins); false = only the
-  // static contacts hold the string (the modal model's assumption).
+  // at a resonance. true = such blade nodes are pinned in the same basis (as the straight-hole
+  // model's stabilizer pins; a blade on and just off the wall are the same support); false =
+  // only the static contacts hold the string.
   bool stabilizers_as_supports = true;
 
   // --- outputs ---

@@ -10,9 +10,19 @@
 #include "bhadyn/fem/beam_element.hpp"
 #include "bhadyn/pro/forced_excitation.hpp"
 #include "bhadyn/pro/forced_response.hpp"
+#include "bhadyn/pro/modal_supports.hpp"
 #include "bhadyn/pro/static_model.hpp"
 
 namespace bhadyn::pro {
+
+// How a node is held in the harmonic system (support_basis, docs/theory/forced.md 4).
+enum class NodeSupport {
+  kFree,           // both lateral motions unknowns
+  kSliding,        // in static contact, held along the normal, free round the wall
+  kPinned,         // in static contact, both lateral motions held
+  kPinnedOffWall,  // a stabilizer blade off the wall, pinned (stabilizers_as_supports)
+};
+std::vector<NodeSupport> node_supports(int node_count, const ModalSupports& supports);
 
 // What the post-processing needs from the static state, built once per model.
 struct ForcedLinearisation {
@@ -20,14 +30,14 @@ struct ForcedLinearisation {
   std::vector<ContactResponse> contacts;         // at the static state, per node
   std::vector<fem::Matrix12d> element_tangents;  // T^T K_t,e T per element (nodal frames)
   std::vector<fem::Matrix12d> element_masses;    // T^T M_e T (consistent) per element
-  std::vector<double> support_stiffness;         // [N/m] per node: blades held as supports
+  std::vector<NodeSupport> supports;             // per node: how the harmonic basis holds it
 };
 
 // Element tangents at `state` (the same beam tangent as the statics, at the soft-string axial
 // force estimate) and element masses.
 ForcedLinearisation linearise_for_forced(const StaticModel& model, const Eigen::VectorXd& state,
                                          std::vector<ContactResponse> contacts,
-                                         std::vector<double> support_stiffness);
+                                         std::vector<NodeSupport> supports);
 
 // The component boundaries inside the model, with the weaker section modulus I / (OD/2) and the
 // static bending moment of `statics` (the bend-free state: it alternates at 1x in the material).
@@ -39,8 +49,10 @@ class ForcedPointBuilder {
   ForcedPointBuilder(const ForcedLinearisation& lin,
                      const std::vector<ForcedConnection>& connections, double string_speed);
 
-  // Adds the solution u (full DOF vector) of one harmonic case; returns that case's own maxima.
-  ForcedHarmonic add(const HarmonicLoad& load, const Eigen::VectorXcd& u, double residual);
+  // Adds the solution u (full DOF vector) of one harmonic case and its support reactions
+  // (HarmonicSolver::solve); returns that case's own maxima.
+  ForcedHarmonic add(const HarmonicLoad& load, const Eigen::VectorXcd& u,
+                     const Eigen::VectorXcd& reaction, double residual);
 
   // Stresses, linearity checks and maxima over the BHA into `pt` (its string speed, status and
   // harmonics are the caller's); updates the sweep maxima of `connections`.

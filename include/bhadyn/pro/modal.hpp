@@ -54,7 +54,10 @@ struct ModalOptions {
   // without wall contact.
   bool contact_stiffness = true;
   BladeOnWall blade_on_wall = BladeOnWall::kPinned;  // analysis.modal.blade_on_wall
-  fem::EigenOptions eigen;                           // mode_count is set from mode_count
+  // Stabilizer blades off the wall pinned too (modal_supports.hpp): the forced response's
+  // support model (ForcedOptions::stabilizers_as_supports), for its critical speeds.
+  bool blades_off_wall_pinned = false;
+  fem::EigenOptions eigen;  // mode_count is set from mode_count
   static ModalOptions from_study(const model::Study& study);
   void validate() const;
 };

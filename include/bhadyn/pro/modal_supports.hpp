@@ -18,6 +18,12 @@
 // Implementation: u_free = B q, B sparse (free DOFs of the statics' constraints x modal DOFs):
 // identity on the DOFs that keep moving, a column t on each sliding node's (u1, u2), nothing for a
 // pinned node; K_modal = B^T K_t B, M_modal = B^T M B (both stay symmetric positive definite).
+//
+// Blades off the wall (the forced response's stabilizers_as_supports, docs/theory/forced.md 4):
+// a stabilizer blade centre that is NOT in static contact still holds the string once it
+// vibrates (its clearance, a few mm, is far below the whirl amplitude at a resonance); with
+// `blades_off_wall_pinned` such nodes are pinned in the same basis, so a blade on the wall and a
+// blade just off it are the same support.
 
 #include <Eigen/Core>
 #include <vector>
@@ -34,6 +40,7 @@ struct ModalSupports {
   fem::SparseMatrix basis;         // B: statics' free DOFs x modal DOFs
   std::vector<int> pinned_nodes;   // both lateral motions held
   std::vector<int> sliding_nodes;  // held along the contact normal only
+  std::vector<int> off_wall_pins;  // blades not in static contact, pinned (subset of pinned_nodes)
   int dof_count() const { return static_cast<int>(basis.cols()); }
   // B^T reduce(a) B for a full-DOF matrix a.
   fem::SparseMatrix project(const StaticModel& model, const fem::SparseMatrix& a) const;
@@ -41,9 +48,10 @@ struct ModalSupports {
   Eigen::VectorXd expand(const StaticModel& model, const Eigen::VectorXd& q) const;
 };
 
-// Supports at the static state `contacts` (ModelEvaluation::contacts at lambda = 1).
+// Supports at the static state `contacts` (ModelEvaluation::contacts at lambda = 1); with
+// `blades_off_wall_pinned` also the stabilizer blade centres off the wall.
 ModalSupports modal_supports(const StaticModel& model, const std::vector<ContactResponse>& contacts,
-                             BladeOnWall blades);
+                             BladeOnWall blades, bool blades_off_wall_pinned = false);
 
 // Whether node i carries a blade (stabilizer blade centre, a contact radius above the body's,
 // or the bit): statics.cpp reports these contacts as "stabilizer" / "bit".
