@@ -11,6 +11,7 @@
 #include "bhadyn/pro/forced_excitation.hpp"
 #include "bhadyn/pro/forced_response.hpp"
 #include "bhadyn/pro/forced_solver.hpp"
+#include "bhadyn/pro/modal_supports.hpp"
 #include "forced_fixtures.hpp"
 
 namespace bhadyn {
@@ -279,6 +280,72 @@ TEST(ForcedSolver, BandedAndSparseLuAgree) {
       // Round-off: LAPACK zgbtrf / zgbtrs against Eigen's SparseLU differ by up to 8e-12
       // (measured; a condition number of A near 1e4 times the pivot growth of two orderings).
       EXPECT_LT((ub - ug).norm(), 1e-10 * ug.norm()) << "omega " << w;
+    }
+  }
+}
+
+// In the support basis of the modal step (pinned and sliding nodes held): the band stays narrow,
+// banded and sparse LU agree, and the reactions are the full residual A U - F at the held lateral
+// DOFs while the residual vanishes everywhere else (A assembled here from its terms; stationary
+// damping, so A = K - w^2 M + i w (C_v + sqrt(w) C_mud) + i eta K_e).
+TEST(ForcedSolver, SupportBasisStaysBandedAndRecoversTheReactions) {
+  model::Study s = test::collar_span_study(30.0);
+  s.wellbore.survey = {{0, 0, 0}, {1000, 0, 0}, {2500, 40 * units::kDegree, 60 * units::kDegree}};
+  s.operating.bit_depth = 2200.0;
+  pro::ForcedOptions o = pro::ForcedOptions::from_study(s);
+  o.statics.wob = 50e3;
+  const pro::StaticsResult st = pro::analyse_statics(s, o.statics);
+  ASSERT_TRUE(st.report.ok()) << st.report.message;
+  const pro::StaticModel& m = st.model;
+  const pro::ModelEvaluation ev = m.evaluate(st.state, 1.0, true, false);
+  const pro::DampingMatrices d = pro::build_damping(m, ev.contacts, s.fluid, o);
+  const pro::ModalSupports sup = pro::modal_supports(m, ev.contacts, pro::BladeOnWall::kPinned);
+  ASSERT_FALSE(sup.sliding_nodes.empty()) << "the collar lies on the wall";
+  const pro::HarmonicBasis basis = pro::support_basis(m.constraints(), sup);
+  pro::HarmonicSolver banded(ev.tangent, m.mass(), d, basis, false);
+  pro::HarmonicSolver general(ev.tangent, m.mass(), d, basis, false, -1, false);
+  EXPECT_TRUE(banded.banded());
+  EXPECT_LE(banded.bandwidth(), 11);
+  EXPECT_EQ(banded.free_count(), sup.dof_count());
+  pro::HarmonicLoad load;
+  load.force = Eigen::VectorXcd::Zero(m.dof_count());
+  for (int i = 0; i < m.dof_count(); ++i)
+    load.force(i) = m.constraints().is_fixed(i) ? C(0.0) : C(std::sin(1.0 + i), std::cos(3.0 * i));
+  std::vector<bool> held(m.dof_count(), false);
+  for (int n : basis.held_nodes)
+    held[6 * n] = held[6 * n + 1] = true;
+  for (double w : {3.0, 20.0, 150.0}) {
+    load.frequency = w;
+    Eigen::VectorXcd ub, ug, rb;
+    ASSERT_TRUE(banded.solve(load, 10.0, ub, &rb).ok());
+    ASSERT_TRUE(general.solve(load, 10.0, ug).ok());
+    EXPECT_LT((ub - ug).norm(), 1e-10 * ug.norm()) << "omega " << w;
+    const Eigen::SparseMatrix<C> a =
+        (ev.tangent.cast<C>() - w * w * m.mass().cast<C>() +
+         C(0.0, w) * (d.viscous.cast<C>() + std::sqrt(w) * d.viscous_sqrt.cast<C>()) +
+         C(0.0, d.loss_factor) * d.elastic.cast<C>());
+    const Eigen::VectorXcd r = a * ub - load.force;
+    double off = 0.0, on = 0.0, diff = 0.0;
+    for (int i = 0; i < m.dof_count(); ++i) {
+      if (m.constraints().is_fixed(i)) continue;
+      if (held[i]) {
+        on = std::max(on, std::abs(r(i)));
+        diff = std::max(diff, std::abs(r(i) - rb(i)));
+      } else {
+        off = std::max(off, std::abs(r(i)));
+        EXPECT_EQ(rb(i), C(0.0));
+      }
+    }
+    const double scale = load.force.cwiseAbs().maxCoeff();
+    EXPECT_LT(off, 1e-8 * scale) << "omega " << w;
+    EXPECT_GT(on, 1e-3 * scale) << "omega " << w << ": the held DOFs carry force";
+    EXPECT_LT(diff, 1e-10 * on) << "omega " << w;
+    // Held DOFs do not move (pinned) or move round the wall only (sliding).
+    for (int n : sup.pinned_nodes)
+      EXPECT_EQ(std::abs(ub(6 * n)) + std::abs(ub(6 * n + 1)), 0.0);
+    for (int n : sup.sliding_nodes) {
+      const Eigen::Vector2d nv = ev.contacts[n].normal.normalized();
+      EXPECT_LT(std::abs(nv(0) * ub(6 * n) + nv(1) * ub(6 * n + 1)), 1e-12 * ub.norm());
     }
   }
 }
