@@ -32,7 +32,12 @@ ModalSupports modal_supports(const StaticModel& model, const std::vector<Contact
     const ContactPoint& cp = model.contact_points()[i];
     // Only a node whose two lateral motions are both free in the statics.
     if (!cp.active || bc.is_fixed(6 * i) || bc.is_fixed(6 * i + 1)) continue;
-    const bool touching = i < static_cast<int>(contacts.size()) && contacts[i].in_contact();
+    // A zero-clearance contact (clearance <= contact smoothing: a full-gauge stabilizer) touches
+    // the wall all round even at the hole centre, where its transmitted force is zero.
+    // (No contacts given: the modes without wall contact, ModalOptions::contact_stiffness off.)
+    const bool gauge = !contacts.empty() && cp.clearance <= cp.smoothing;
+    const bool touching =
+        gauge || (i < static_cast<int>(contacts.size()) && contacts[i].in_contact());
     if (!touching) {
       if (blades_off_wall_pinned && mesh.nodes[i].has(fem::kNodeBladeCentre)) {
         kind[i] = 2;
@@ -41,7 +46,6 @@ ModalSupports modal_supports(const StaticModel& model, const std::vector<Contact
       }
       continue;
     }
-    const bool gauge = cp.clearance <= cp.smoothing;
     const bool pinned = gauge || (blades == BladeOnWall::kPinned && is_blade_node(mesh, i));
     kind[i] = pinned ? 2 : 1;
     (pinned ? s.pinned_nodes : s.sliding_nodes).push_back(i);

@@ -29,15 +29,17 @@ constexpr double kImbalanceAt = kOverhang + kSpan / 3.0;  // [m] from the bit
 constexpr double kMidspan = kOverhang + 0.5 * kSpan;
 constexpr double kMassEccentricity = 0.1;  // [kg.m]
 
-// One collar with two point blades at hole gauge (12 1/4 in): the stabilizers touch the wall all
-// round at the hole centre. The bit end is a contact like any other node (clearance 2 1/8 in,
-// never touched) and the top is laterally free: only the two blades hold the collar.
-model::Study stabilized_span_study() {
+// One collar with two point blades at hole gauge (12 1/4 in: the stabilizers touch the wall all
+// round at the hole centre, zero-clearance pins) or 1/4 in under gauge (off the wall in the
+// vertical hole, pinned as stabilizers_as_supports). The bit end is a contact like any other node
+// (clearance 2 1/8 in, never touched) and the top is laterally free: only the two blades hold
+// the collar.
+model::Study stabilized_span_study(double blade_od) {
   model::Study s = test::collar_span_study(kLength);
   model::Component& c = s.bha.components[0];
   c.material.shear_modulus *= 1e6;  // shear-rigid: the closed form is Euler-Bernoulli
   for (double at : {kOverhang, kOverhang + kSpan})
-    c.blades.push_back({12.25 * units::kInch, 0.0, at, 0.0, 0.0});
+    c.blades.push_back({blade_od, 0.0, at, 0.0, 0.0});
   c.imbalances = {{kMassEccentricity, 0.0, kImbalanceAt}};
   return s;
 }
@@ -61,42 +63,49 @@ int node_at(const pro::ForcedPoint& p, double s) {
 }
 
 TEST(ForcedSupports, StabilizerSpanImbalanceMatchesClosedForm) {
-  const model::Study s = stabilized_span_study();
   double worst[2] = {0.0, 0.0};  // per mesh
-  for (int mesh = 0; mesh < 2; ++mesh) {
-    const double h = mesh == 0 ? 0.5 : 0.25;
-    for (double penalty : {1e7, 0.0}) {
-      const pro::ForcedResult r = pro::analyse_forced(s, stabilized_span_options(s, h, penalty));
-      ASSERT_TRUE(r.report.ok()) << r.report.message;
-      const fem::Element& el = r.statics.model.mesh().elements.front();
-      const double ei = el.beam.ei, m = el.beam.lateral_mass();
-      for (const pro::ForcedPoint& p : r.points) {
-        const double w = p.string_speed;
-        const double f0 = kMassEccentricity * w * w;
-        const std::vector<double> pins = {kOverhang, kOverhang + kSpan};
-        const int at = node_at(p, kImbalanceAt), mid = node_at(p, kMidspan);
-        ASSERT_GE(at, 0);
-        ASSERT_GE(mid, 0);
-        const test::BeamPoint ra =
-            test::pinned_beam_response(ei, m, kLength, pins, kImbalanceAt, f0, w, kImbalanceAt);
-        const test::BeamPoint rm =
-            test::pinned_beam_response(ei, m, kLength, pins, kImbalanceAt, f0, w, kMidspan);
-        const double errors[3] = {
-            std::abs(p.nodes[at].displacement_amplitude - std::abs(ra.deflection)) /
-                std::abs(ra.deflection),
-            std::abs(p.nodes[mid].displacement_amplitude - std::abs(rm.deflection)) /
-                std::abs(rm.deflection),
-            std::abs(p.nodes[mid].bending_moment_amplitude - std::abs(rm.moment)) /
-                std::abs(rm.moment)};
-        std::cout << "h " << h << " m, penalty " << penalty << ", " << w / units::kRpm
-                  << " rpm: amplitude at the imbalance " << p.nodes[at].displacement_amplitude
-                  << " m (closed form " << std::abs(ra.deflection) << "), errors " << errors[0]
-                  << " " << errors[1] << " " << errors[2] << "\n";
-        for (double e : errors)
-          worst[mesh] = std::max(worst[mesh], e);
+  for (double blade_od : {12.25 * units::kInch, 12.0 * units::kInch})
+    for (int mesh = 0; mesh < 2; ++mesh) {
+      const model::Study s = stabilized_span_study(blade_od);
+      const double h = mesh == 0 ? 0.5 : 0.25;
+      for (double penalty : {1e7, 0.0}) {
+        const pro::ForcedResult r = pro::analyse_forced(s, stabilized_span_options(s, h, penalty));
+        ASSERT_TRUE(r.report.ok()) << r.report.message;
+        // Gauge blades are zero-clearance pins, under-gauge ones pinned off the wall.
+        ASSERT_EQ(
+            r.notes.empty() || r.notes[0].find("held as lateral supports") == std::string::npos,
+            blade_od == 12.25 * units::kInch)
+            << (r.notes.empty() ? "" : r.notes[0]);
+        const fem::Element& el = r.statics.model.mesh().elements.front();
+        const double ei = el.beam.ei, m = el.beam.lateral_mass();
+        for (const pro::ForcedPoint& p : r.points) {
+          const double w = p.string_speed;
+          const double f0 = kMassEccentricity * w * w;
+          const std::vector<double> pins = {kOverhang, kOverhang + kSpan};
+          const int at = node_at(p, kImbalanceAt), mid = node_at(p, kMidspan);
+          ASSERT_GE(at, 0);
+          ASSERT_GE(mid, 0);
+          const test::BeamPoint ra =
+              test::pinned_beam_response(ei, m, kLength, pins, kImbalanceAt, f0, w, kImbalanceAt);
+          const test::BeamPoint rm =
+              test::pinned_beam_response(ei, m, kLength, pins, kImbalanceAt, f0, w, kMidspan);
+          const double errors[3] = {
+              std::abs(p.nodes[at].displacement_amplitude - std::abs(ra.deflection)) /
+                  std::abs(ra.deflection),
+              std::abs(p.nodes[mid].displacement_amplitude - std::abs(rm.deflection)) /
+                  std::abs(rm.deflection),
+              std::abs(p.nodes[mid].bending_moment_amplitude - std::abs(rm.moment)) /
+                  std::abs(rm.moment)};
+          std::cout << "blades " << blade_od / units::kInch << " in, h " << h << " m, penalty "
+                    << penalty << ", " << w / units::kRpm << " rpm: amplitude at the imbalance "
+                    << p.nodes[at].displacement_amplitude << " m (closed form "
+                    << std::abs(ra.deflection) << "), errors " << errors[0] << " " << errors[1]
+                    << " " << errors[2] << "\n";
+          for (double e : errors)
+            worst[mesh] = std::max(worst[mesh], e);
+        }
       }
     }
-  }
   std::cout << "worst error h = 0.5 m: " << worst[0] << ", h = 0.25 m: " << worst[1] << "\n";
   // Achieved 0.098 % on both meshes (mesh-converged to 1e-5): what remains is the collar's
   // rotary inertia in the FE mass, r_g^2 b^2 = 6e-4 at 450 rpm, which the Euler-Bernoulli closed

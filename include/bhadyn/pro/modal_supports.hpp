@@ -8,7 +8,8 @@
 // parameter, not the formation) and anisotropic. The modal step replaces them by their k -> inf
 // limits, so that the frequencies do not depend on the penalty:
 //  - zero-clearance contact (clearance <= contact smoothing: a full-gauge stabilizer touches the
-//    wall all round): both lateral motions held (a pin), whatever BladeOnWall says;
+//    wall all round): both lateral motions held (a pin), whatever BladeOnWall says, also at the
+//    hole centre of a vertical hole where it transmits no static force;
 //  - blade (stabilizer, reamer, bit gauge) on the wall: BladeOnWall::kPinned holds both lateral
 //    motions; kLinearised holds the motion along n (the wall is rigid) and leaves the motion round
 //    the wall, t = (-n2, n1), free against the tangent's F_n / rho (normal force x wall
