@@ -16,6 +16,7 @@
 #include "bhadyn/io/case_file.hpp"
 #include "bhadyn/model/units.hpp"
 #include "bhadyn/pro/forced_response.hpp"
+#include "bhadyn/pro/modal.hpp"
 #include "forced_fixtures.hpp"
 #include "pro_fixtures.hpp"
 
@@ -234,6 +235,28 @@ TEST(ForcedSupports, PackedBhaResonancesAreTheModalCriticalSpeeds) {
     // Achieved 3e-5 (the parabola through 0.25 rpm samples and the eigen solver's tolerance);
     // 2e-4 asserted (the issue asks for 0.5 %).
     EXPECT_LT(std::abs(res.rpm - c), 2e-4 * c) << "critical speed " << c;
+  }
+}
+
+// The modes of the same span with gauge blades (no stabilizers_as_supports in the modal step): a
+// zero-clearance contact at the centre of a vertical hole transmits no static force, yet it is a
+// pin (modal_supports.hpp), so the frequencies do not depend on the penalty (before, the k / 2
+// penalty tangent held it: mode 1 moved with k).
+TEST(ForcedSupports, GaugeStabilizersAtTheHoleCentreArePinnedInTheModes) {
+  const model::Study s = stabilized_span_study(12.25 * units::kInch);
+  double first = 0.0;
+  for (double penalty : {0.0, 1e7}) {
+    pro::ModalOptions o;
+    o.statics = stabilized_span_options(s, 0.25, penalty).statics;
+    o.mode_count = 4;
+    const pro::ModalResult r = pro::analyse_modal(s, o);
+    ASSERT_TRUE(r.report.ok()) << r.report.message;
+    EXPECT_EQ(r.supports.pinned_nodes.size(), 2u) << "penalty " << penalty;
+    ASSERT_FALSE(r.modes.empty());
+    const double f = r.modes.front().frequency_hz;
+    if (penalty == 0.0) first = f;
+    std::cout << "penalty " << penalty << ": mode 1 " << f << " Hz\n";
+    EXPECT_NEAR(f, first, 1e-6 * first) << "penalty " << penalty;
   }
 }
 
