@@ -61,3 +61,11 @@ add_library(bhadyn::hdf5 INTERFACE IMPORTED)
 target_include_directories(bhadyn::hdf5 INTERFACE ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
 target_link_libraries(bhadyn::hdf5 INTERFACE ${HDF5_C_LIBRARIES})
 target_compile_definitions(bhadyn::hdf5 INTERFACE ${HDF5_C_DEFINITIONS})
+
+# Threads on one machine (model/threads.hpp): OpenMP, gcc's libgomp (no package beyond the
+# compiler). Without it (a compiler without OpenMP) the same tasks run on one thread.
+find_package(OpenMP COMPONENTS CXX)
+add_library(bhadyn::openmp INTERFACE IMPORTED)
+if(OpenMP_CXX_FOUND)
+  target_link_libraries(bhadyn::openmp INTERFACE OpenMP::OpenMP_CXX)
+endif()

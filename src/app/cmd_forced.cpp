@@ -104,6 +104,7 @@ const Registrar forced_map_registrar{Command{
       add_common_options(cmd, cli->common);
       add_forced_sweep_options(cmd, *cli);
       add_forced_map_options(cmd, *cli);
+      add_threads_option(cmd, cli->threads);
       return [cli] { return run_forced_map(*cli); };
     }}};
 
@@ -120,6 +121,12 @@ void add_forced_sweep_options(CLI::App& cmd, ForcedCli& cli) {
   cmd.add_option("--loss-factor", cli.loss_factor, "Structural loss factor eta [-]");
 }
 
+void add_threads_option(CLI::App& cmd, int& threads) {
+  cmd.add_option("--threads", threads,
+                 "Threads (default: every core); the results are the same for any count")
+      ->check(CLI::Range(1, 1024));
+}
+
 void add_forced_map_options(CLI::App& cmd, ForcedCli& cli) {
   cmd.add_option("--wob", cli.wob, "WOB rows FROM:TO:STEP [kN] (default: the case)");
   cmd.add_option("--motor-rpm", cli.motor_rpm,
@@ -131,6 +138,7 @@ int run_forced_map(const ForcedCli& cli) {
   pro::ForcedMapOptions o = pro::ForcedMapOptions::from_study(study);
   apply(cli, o.forced);
   if (cli.threshold >= 0.0) o.moment_threshold = cli.threshold;
+  o.threads = cli.threads;
   if (!cli.wob.empty()) o.wob = parse_sweep(cli.wob, units::kKilonewton, "--wob");
   if (!cli.motor_rpm.empty()) {
     o.axis = pro::ForcedMapAxis::kMotorSpeed;

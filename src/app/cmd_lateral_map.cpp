@@ -26,12 +26,14 @@ struct LateralMapCli {
   bool foundation = false;
   bool no_foundation = false;
   bool forced = false;
+  int threads = 0;       // WOB points (or forced-map rows); 0 = every core
   ForcedCli forced_cli;  // --forced: its sweep options (common options are `common`)
 };
 
 int run_lateral_map(const LateralMapCli& cli) {
   if (cli.forced) {
     ForcedCli f = cli.forced_cli;
+    f.threads = cli.threads;
     f.common = cli.common;
     return run_forced_map(f);
   }
@@ -39,6 +41,7 @@ int run_lateral_map(const LateralMapCli& cli) {
   const units::UnitSystem system = display_units(cli.common, study);
   basic::LateralMapOptions options = basic::LateralMapOptions::from_study(study);
   if (cli.modes > 0) options.mode_count = cli.modes;
+  options.threads = cli.threads;
   if (cli.foundation) options.modal.model.gravity_foundation = true;
   if (cli.no_foundation) options.modal.model.gravity_foundation = false;
   const study::Result result = study::run("lateral-map", study, options);
@@ -80,6 +83,7 @@ const Registrar registrar{Command{
                    "dynamic bending moment (as forced-map; takes its options below)");
       // The forced-map options; they mean nothing without --forced, and the modal
       // options nothing with it.
+      add_threads_option(cmd, cli->threads);
       const std::size_t n = cmd.get_options().size();
       add_forced_sweep_options(cmd, cli->forced_cli);
       add_forced_map_options(cmd, cli->forced_cli);

@@ -22,7 +22,11 @@ struct ForcedCli {
   double mud_damping = -2.0;  // [N.s/m2]
   double loss_factor = -1.0;
   bool profiles = true;
+  int threads = 0;  // forced-map rows; 0 = every core
 };
+
+// --threads N of the maps (forced-map, lateral-map): threads over the rows / WOB points.
+void add_threads_option(CLI::App& cmd, int& threads);
 
 // --rpm, --bit-force, --endurance-limit, --threshold, --mud-damping, --loss-factor (not the
 // common options).

@@ -2,8 +2,10 @@
 
 #include <cmath>
 #include <sstream>
+#include <vector>
 
 #include "bhadyn/model/error.hpp"
+#include "bhadyn/model/threads.hpp"
 
 namespace bhadyn::basic {
 
@@ -57,33 +59,42 @@ LateralMapResult lateral_map(const model::Study& study, const LateralMapOptions&
   // Enough modes for the lateral pairs plus axial and torsional modes in between.
   ModalOptions mo = options.modal;
   mo.mode_count = std::min(200, 2 * options.mode_count + 8);
-  int buckled = 0, failures = 0;
-  for (int i = 0; i < range.points(); ++i) {
-    LateralMapPoint p;
+  // The WOB points are independent: each solves its own copy of the model on its own thread
+  // (model/threads.hpp), so the map is the same bit for bit whatever the thread count.
+  std::vector<LateralMapPoint> points(static_cast<std::size_t>(range.points()));
+  std::vector<SolveReport> reports(points.size());
+  model::parallel_for(range.points(), options.threads, [&](int i) {
+    LateralMapPoint& p = points[i];
     p.wob = range.at(i);
-    model.wob = p.wob;
-    const ModalResult m = modal_analysis(model, model.stiffness_at_wob(p.wob), mo);
+    StraightHoleModel at_wob = model;
+    at_wob.wob = p.wob;
+    const ModalResult m = modal_analysis(at_wob, at_wob.stiffness_at_wob(p.wob), mo);
     p.status = m.report.status;
-    if (m.report.ok()) {
-      for (const Mode& mode : m.modes) {
-        if (mode.kind != ModeKind::kLateral) continue;
-        if (!p.frequency_hz.empty() &&
-            std::abs(mode.frequency_hz - p.frequency_hz.back()) <= 1e-6 * mode.frequency_hz) {
-          continue;  // the other lateral plane
-        }
-        p.frequency_hz.push_back(mode.frequency_hz);
-        p.critical_rpm.push_back(60.0 * mode.frequency_hz);
-        if (static_cast<int>(p.frequency_hz.size()) == options.mode_count) break;
+    reports[i] = m.report;
+    if (!m.report.ok()) return;
+    for (const Mode& mode : m.modes) {
+      if (mode.kind != ModeKind::kLateral) continue;
+      if (!p.frequency_hz.empty() &&
+          std::abs(mode.frequency_hz - p.frequency_hz.back()) <= 1e-6 * mode.frequency_hz) {
+        continue;  // the other lateral plane
       }
-    } else if (m.report.status == SolveStatus::kUnstable) {
+      p.frequency_hz.push_back(mode.frequency_hz);
+      p.critical_rpm.push_back(60.0 * mode.frequency_hz);
+      if (static_cast<int>(p.frequency_hz.size()) == options.mode_count) break;
+    }
+  });
+  int buckled = 0, failures = 0;
+  for (const SolveReport& m : reports) {
+    if (m.ok()) continue;
+    if (m.status == SolveStatus::kUnstable) {
       ++buckled;
     } else {
       ++failures;
-      r.report.status = m.report.status;
-      r.report.last_residual = m.report.last_residual;
+      r.report.status = m.status;
+      r.report.last_residual = m.last_residual;
     }
-    r.points.push_back(std::move(p));
   }
+  r.points = std::move(points);
   std::ostringstream os;
   os << r.points.size() << " WOB points";
   if (r.buckling_wob > 0.0) os << ", buckling WOB " << r.buckling_wob / 1e3 << " kN";

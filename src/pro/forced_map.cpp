@@ -3,10 +3,12 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <mutex>
 #include <optional>
 #include <sstream>
 
 #include "bhadyn/model/error.hpp"
+#include "bhadyn/model/threads.hpp"
 #include "bhadyn/model/units.hpp"
 #include "bhadyn/pro/forced_response.hpp"
 
@@ -23,6 +25,41 @@ const model::MotorSpec* first_motor(const model::Study& study) {
     if (c.motor) return &*c.motor;
   }
   return nullptr;
+}
+
+// One row of the map: the forced sweep at one WOB (its own static state) or one motor speed
+// (about the shared static state).
+ForcedMapRow solve_row(const model::Study& study, const ForcedMapOptions& options, double value,
+                       const std::optional<StaticsResult>& shared_statics, std::size_t columns) {
+  ForcedMapRow row;
+  row.value = value;
+  ForcedOptions fo = options.forced;
+  fo.keep_profiles = false;
+  if (options.axis == ForcedMapAxis::kWob) {
+    fo.statics.wob = row.value;
+  } else {
+    fo.motor_speed = row.value;
+  }
+  const ForcedResult res = options.axis == ForcedMapAxis::kWob
+                               ? analyse_forced(study, fo)
+                               : forced_about_state(*shared_statics, study, fo);
+  row.status = res.report.status;
+  row.message = res.report.message;
+  row.upper_bound_cells = res.upper_bound_points;
+  for (const CriticalSpeed& c : res.critical_speeds) {
+    if (c.kind == ModeKind::kLateral) row.lateral_critical_rpm.push_back(c.rpm);
+  }
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (const ForcedPoint& p : res.points) {
+    const bool ok = p.ok() && res.report.ok();
+    row.max_bending_moment.push_back(ok ? p.max_bending_moment : nan);
+    row.max_contact_force.push_back(ok ? p.max_contact_force : nan);
+    row.max_bending_stress.push_back(ok ? p.max_bending_stress : nan);
+  }
+  row.max_bending_moment.resize(columns, nan);
+  row.max_contact_force.resize(columns, nan);
+  row.max_bending_stress.resize(columns, nan);
+  return row;
 }
 
 }  // namespace
@@ -117,44 +154,26 @@ ForcedMap analyse_forced_map(const model::Study& study, const ForcedMapOptions& 
     map.string_speed.push_back(sweep.at(j));
   const model::Range& rows =
       options.axis == ForcedMapAxis::kWob ? options.wob : options.motor_speed;
+  const int count = map.excitations.empty() ? 0 : rows.points();
+  // The motor-speed rows share one static state (the WOB is the same), computed once up front.
   std::optional<StaticsResult> shared_statics;
-  int failed = 0;
-  for (int r = 0; r < rows.points() && !map.excitations.empty(); ++r) {
-    if (progress) progress(r, rows.points());
-    ForcedMapRow row;
-    row.value = rows.at(r);
+  if (count > 0 && options.axis == ForcedMapAxis::kMotorSpeed) {
     ForcedOptions fo = options.forced;
-    fo.keep_profiles = false;
-    if (options.axis == ForcedMapAxis::kWob) {
-      fo.statics.wob = row.value;
-    } else {
-      fo.motor_speed = row.value;
+    fo.motor_speed = rows.at(0);
+    shared_statics = forced_static_state(study, fo);
+  }
+  map.rows.resize(static_cast<std::size_t>(count));
+  std::mutex mutex;
+  int started = 0;
+  model::parallel_for(count, options.threads, [&](int r) {
+    if (progress) {
+      std::lock_guard lock(mutex);
+      progress(started++, count);
     }
-    ForcedResult res;
-    if (options.axis == ForcedMapAxis::kWob) {
-      res = analyse_forced(study, fo);
-    } else {
-      if (!shared_statics) shared_statics = forced_static_state(study, fo);
-      res = forced_about_state(*shared_statics, study, fo);
-    }
-    row.status = res.report.status;
-    row.message = res.report.message;
-    row.upper_bound_cells = res.upper_bound_points;
-    for (const CriticalSpeed& c : res.critical_speeds) {
-      if (c.kind == ModeKind::kLateral) row.lateral_critical_rpm.push_back(c.rpm);
-    }
-    for (const ForcedPoint& p : res.points) {
-      const bool ok = p.ok() && res.report.ok();
-      const double nan = std::numeric_limits<double>::quiet_NaN();
-      row.max_bending_moment.push_back(ok ? p.max_bending_moment : nan);
-      row.max_contact_force.push_back(ok ? p.max_contact_force : nan);
-      row.max_bending_stress.push_back(ok ? p.max_bending_stress : nan);
-    }
-    row.max_bending_moment.resize(map.string_speed.size(),
-                                  std::numeric_limits<double>::quiet_NaN());
-    row.max_contact_force.resize(map.string_speed.size(), std::numeric_limits<double>::quiet_NaN());
-    row.max_bending_stress.resize(map.string_speed.size(),
-                                  std::numeric_limits<double>::quiet_NaN());
+    map.rows[r] = solve_row(study, options, rows.at(r), shared_statics, map.string_speed.size());
+  });
+  int failed = 0;
+  for (const ForcedMapRow& row : map.rows) {
     if (row.status != SolveStatus::kOk) {
       if (failed++ == 0) {
         map.report.status = row.status;
@@ -164,7 +183,6 @@ ForcedMap analyse_forced_map(const model::Study& study, const ForcedMapOptions& 
         map.report.message = os.str();
       }
     }
-    map.rows.push_back(std::move(row));
   }
   if (failed > 0) {
     std::ostringstream os;

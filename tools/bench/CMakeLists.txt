@@ -17,3 +17,10 @@ add_executable(bhadyn_bench_simulate bench_simulate.cpp)
 target_link_libraries(bhadyn_bench_simulate PRIVATE bhadyn::study bhadyn::io)
 target_compile_definitions(bhadyn_bench_simulate PRIVATE BHADYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 bhadyn_warnings(bhadyn_bench_simulate)
+
+# Hand-run benchmark of design sweeps: a 48-variant critical-speed sweep of the motor example
+# on 1 thread and every core (issue 17, target under 2 s; docs/performance.md).
+add_executable(bhadyn_bench_sweep bench_sweep.cpp)
+target_link_libraries(bhadyn_bench_sweep PRIVATE bhadyn::study bhadyn::io)
+target_compile_definitions(bhadyn_bench_sweep PRIVATE BHADYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+bhadyn_warnings(bhadyn_bench_sweep)

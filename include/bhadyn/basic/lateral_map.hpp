@@ -14,6 +14,7 @@ struct LateralMapOptions {
   ModalOptions modal;
   int mode_count = 3;  // lowest lateral modes per WOB
   model::Range wob;    // [N]; steps == 0 and to == 0: 0 to 0.95 x buckling WOB, 20 steps
+  int threads = 0;     // over the WOB points (model/threads.hpp); <= 0: every core
   static LateralMapOptions from_study(const model::Study& study);
   void validate() const;  // "analysis.lateral_map.*"
 };

@@ -29,6 +29,9 @@ struct ForcedMapOptions {
   model::Range motor_speed;  // [rad/s] kMotorSpeed rows (relative to the housing)
   // [N.m] cells with max dynamic bending moment <= threshold are safe; 0 = no outline.
   double moment_threshold = 0.0;
+  // Threads over the rows (model/threads.hpp; <= 0: every core). The rows are independent, so
+  // the map is the same bit for bit whatever the count.
+  int threads = 0;
   // Options from the study: forced options, WOB from analysis.lateral_map.wob or ranges.wob (or
   // the operating WOB), motor speeds from ranges.flow_rate x the motor's rev_per_volume.
   static ForcedMapOptions from_study(const model::Study& study);
@@ -62,8 +65,10 @@ struct ForcedMap {
   Verdict verdict() const;
 };
 
-// Called with (row, rows) before row `row` of `rows` is solved. It may throw to abandon the map
-// between rows (the GUI's Cancel): the exception leaves analyse_forced_map and nothing is returned.
+// Called with (row, rows) before a row is solved, `row` = the rows started before it (rows run
+// on several threads: the calls come one at a time, from the thread that solves the row). It may
+// throw to abandon the map between rows (the GUI's Cancel): the exception leaves analyse_forced_map
+// and nothing is returned.
 using ForcedMapProgress = std::function<void(int row, int rows)>;
 
 ForcedMap analyse_forced_map(const model::Study& study, const ForcedMapOptions& options,

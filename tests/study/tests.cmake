@@ -1,0 +1,40 @@
+# bhadyn sweep (issue 17, docs/file-format.md "Study files"). Exit code and output are checked
+# together (bhadyn_cli_test).
+set(bhadyn_lib_env "BHADYN_TOOL_LIBRARY=${PROJECT_SOURCE_DIR}/tool_library")
+
+# The shipped stabilizer study: 24 variants and the base, all run (critical speeds), ranked by the
+# margin; the base row is the case's own operating speed (50 rpm = 5.23599 rad/s).
+bhadyn_cli_test(sweep_example_stabilizer_study 0
+  ARGS sweep ${PROJECT_SOURCE_DIR}/examples/motor-6.75in-stabilizer-study.json --threads 2 --json -
+  JSON failed = 0 rank_by = critical-margin variants.0.variant = base variants.0.status = ok
+       variants.0.operating_speed_rad_s 5.2359 5.2360 variants.24.status = ok
+  STDERR "\\[25/25\\]" LABELS "cli;example" ENV ${bhadyn_lib_env})
+
+# One bad variant: named with its field, the other two still run; exit code 2.
+bhadyn_cli_test(sweep_bad_variant_others_run 2
+  ARGS sweep ${bhadyn_cli_data}/study/bad-variant-study.json --json -
+  JSON failed = 1 variants.2.status = bad_input variants.2.field = bha[1].blades[0].od
+       variants.1.status = ok variants.3.status = ok
+  STDERR "sleeve over gauge: bad_input: bha\\[1\\]\\.blades\\[0\\]\\.od: variant 'sleeve over gauge'"
+  ENV ${bhadyn_lib_env})
+
+# A bad field of the study file: the file and the field, exit code 2, nothing runs.
+bhadyn_cli_test(sweep_bad_study_field 2
+  ARGS sweep ${bhadyn_cli_data}/study/bad-field-study.json
+  STDERR "bad-field-study.json: variants\\[0\\]\\.changes\\[0\\]\\.distance_from_bit: .*parsecs"
+  ENV ${bhadyn_lib_env})
+
+# An analysis a sweep does not run: the option is named.
+bhadyn_cli_test(sweep_bad_analysis 2
+  ARGS sweep ${PROJECT_SOURCE_DIR}/examples/motor-6.75in-stabilizer-study.json --analyses modal
+  STDERR "--analyses: unknown analysis 'modal'" ENV ${bhadyn_lib_env})
+
+# The outputs of -o DIR.
+bhadyn_cli_test(sweep_output_files 2
+  ARGS sweep ${bhadyn_cli_data}/study/bad-variant-study.json --analyses critical-speeds
+       -o ${CMAKE_CURRENT_BINARY_DIR}/sweep_out --rank-by critical-margin
+  FILES ${CMAKE_CURRENT_BINARY_DIR}/sweep_out/sweep.csv "Variant,Status,Operating speed \\[rpm\\]"
+        ${CMAKE_CURRENT_BINARY_DIR}/sweep_out/ranking.csv "60 rpm"
+        ${CMAKE_CURRENT_BINARY_DIR}/sweep_out/sweep.json "\"ranking\""
+        ${CMAKE_CURRENT_BINARY_DIR}/sweep_out/sweep.h5 "HDF"
+  ENV ${bhadyn_lib_env})
