@@ -22,7 +22,11 @@ include(BhadynLayer)
 
 # Layers, lowest first. Each is one library target `bhadyn_<layer>` built from src/<layer>/*.cpp
 # with public headers in include/bhadyn/<layer>/; a layer links only to the layers below it.
-bhadyn_add_layer(model DEPS Eigen3::Eigen bhadyn::openmp)
+bhadyn_add_layer(model DEPS Eigen3::Eigen)
+# OpenMP only inside model/threads.cpp (PRIVATE: -fopenmp is not a flag of the other sources; with
+# it Eigen would parallelise its own small dense products, and the barriers of those nested
+# thread teams cost more than they give on a loaded machine). Consumers get libgomp at link time.
+target_link_libraries(bhadyn_model PRIVATE bhadyn::openmp)
 bhadyn_add_layer(io DEPS model nlohmann_json::nlohmann_json bhadyn::hdf5)
 # WITSML 1.4.1.1 import (pugixml) on top of io: it builds a case and writes it through io.
 bhadyn_add_layer(witsml DEPS io pugixml::pugixml)

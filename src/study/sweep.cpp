@@ -71,6 +71,9 @@ void fill_forced(const model::DesignStudy& design, const model::Study& s, model:
     return;
   }
   const auto& f = r.get<pro::ForcedResult>();
+  // The forced response's own check (linear upper bound, nothing excites it) goes with the row.
+  const Verdict verdict = f.verdict();
+  if (verdict.level != Validity::kOk) o.message = "forced: " + verdict.reason;
   const int peak = f.peak_index();
   if (peak < 0) return;  // nothing excites the model: no figure (NaN), not a failure
   o.peak_dynamic_moment = f.points[peak].max_bending_moment;

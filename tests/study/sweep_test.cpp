@@ -9,8 +9,10 @@
 #include <cstring>
 #include <string>
 
+#include "bhadyn/basic/lateral_map.hpp"
 #include "bhadyn/io/case_file.hpp"
 #include "bhadyn/model/threads.hpp"
+#include "bhadyn/pro/forced_map.hpp"
 #include "bhadyn/study/analysis.hpp"
 #include "bhadyn/study/sweep.hpp"
 
@@ -221,6 +223,56 @@ TEST(Threads, ParallelForRethrowsTheLowestIndexAndRunsEveryTask) {
     ADD_FAILURE() << "no exception";
   } catch (const std::runtime_error& e) {
     EXPECT_STREQ(e.what(), "task 3");
+  }
+}
+
+}  // namespace
+}  // namespace bhadyn::study
+
+namespace bhadyn::study {
+namespace {
+
+// The lateral map's WOB points and the forced map's rows on 1 and 2 threads: the same numbers bit
+// for bit (each point / row is solved alone, on its own copy of the model).
+TEST(Threads, LateralMapPointsAreTheSameOnOneAndTwoThreads) {
+  const model::Study s = example("rotary-pendulum-12in.json");
+  basic::LateralMapOptions o = basic::LateralMapOptions::from_study(s);
+  o.wob = model::Range{0.0, 100.0 * units::kKilonewton, 5};
+  o.threads = 1;
+  const basic::LateralMapResult one = basic::lateral_map(s, o);
+  o.threads = 2;
+  const basic::LateralMapResult two = basic::lateral_map(s, o);
+  ASSERT_TRUE(one.report.ok()) << one.report.message;
+  EXPECT_EQ(one.report.message, two.report.message);
+  ASSERT_EQ(one.points.size(), 6u);
+  ASSERT_EQ(one.points.size(), two.points.size());
+  for (std::size_t i = 0; i < one.points.size(); ++i) {
+    EXPECT_EQ(one.points[i].status, two.points[i].status);
+    ASSERT_FALSE(one.points[i].frequency_hz.empty());
+    EXPECT_EQ(one.points[i].frequency_hz, two.points[i].frequency_hz) << "point " << i;
+  }
+}
+
+TEST(Threads, ForcedMapRowsAreTheSameOnOneAndTwoThreads) {
+  model::Study s = example("rotary-pendulum-12in.json");
+  s.bha.components.at(1).imbalances.push_back({0.05, 0.0, 0.5});  // 0.05 kg.m at 0.5 m
+  pro::ForcedMapOptions o = pro::ForcedMapOptions::from_study(s);
+  o.wob = model::Range{0.0, 100.0 * units::kKilonewton, 2};
+  o.forced.rpm = model::Range{40.0 * units::kRpm, 200.0 * units::kRpm, 8};
+  o.threads = 1;
+  const pro::ForcedMap one = pro::analyse_forced_map(s, o);
+  o.threads = 2;
+  int calls = 0;
+  const pro::ForcedMap two = pro::analyse_forced_map(s, o, [&](int, int) { ++calls; });
+  EXPECT_EQ(calls, 3);
+  ASSERT_TRUE(one.report.ok()) << one.report.message;
+  ASSERT_EQ(one.rows.size(), 3u);
+  ASSERT_EQ(two.rows.size(), 3u);
+  for (std::size_t r = 0; r < one.rows.size(); ++r) {
+    EXPECT_EQ(one.rows[r].value, two.rows[r].value);
+    EXPECT_EQ(one.rows[r].max_bending_moment, two.rows[r].max_bending_moment) << "row " << r;
+    EXPECT_EQ(one.rows[r].max_contact_force, two.rows[r].max_contact_force) << "row " << r;
+    EXPECT_EQ(one.rows[r].lateral_critical_rpm, two.rows[r].lateral_critical_rpm) << "row " << r;
   }
 }
 

@@ -92,8 +92,10 @@ const char* design_status_name(DesignStatus s);  // "ok", "bad_input", "failed",
 struct DesignOutcome {
   std::string variant;
   DesignStatus status = DesignStatus::kOk;
-  std::string field;                    // kBadInput: the offending field
-  std::string message;                  // "ok", or what went wrong in plain words
+  std::string field;  // kBadInput: the offending field
+  // "ok", what went wrong in plain words, or the forced verdict when it is not ok ("forced: the
+  // linear response is an upper bound ...": the moments are then upper bounds).
+  std::string message;
   double operating_rpm = 0.0;           // [rad/s] operating string speed of the variant
   double nearest_critical_speed = 0.0;  // [rad/s] critical string speed nearest to it
   std::string nearest_critical_label;   // "1x (imbalance, whirl, bent housing), mode 2"
