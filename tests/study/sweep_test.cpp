@@ -188,6 +188,22 @@ TEST(Sweep, TheBaseRowIsTheSingleAnalysesResultExactly) {
   EXPECT_EQ(base.bit_tilt, st.bit.tilt);
 }
 
+TEST(Sweep, ACancelLeavesTheVariantsNotStartedCancelled) {
+  SweepOptions o;
+  o.threads = 2;
+  Progress p;
+  p.cancel();
+  const model::DesignSweep s = run_sweep(motor_study(), o, p);
+  ASSERT_EQ(s.outcomes.size(), 5u);
+  for (const DesignOutcome& out : s.outcomes) {
+    // The bad variant is still reported as bad input (checked before anything runs).
+    EXPECT_EQ(out.status,
+              out.variant == "no stabilizer 9" ? DesignStatus::kBadInput : DesignStatus::kCancelled)
+        << out.variant;
+  }
+  EXPECT_TRUE(s.ranking.empty());
+}
+
 TEST(Sweep, BadOptionsNameTheOption) {
   const model::DesignStudy d = motor_study();
   SweepOptions o;
