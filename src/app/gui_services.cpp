@@ -18,7 +18,9 @@ std::vector<std::filesystem::path> find_examples() {
   const std::filesystem::path dir = io::default_tool_library_dir().parent_path() / "examples";
   if (std::filesystem::is_directory(dir, ec)) {
     for (const auto& e : std::filesystem::directory_iterator(dir, ec)) {
-      if (e.path().extension() == ".json") out.push_back(e.path());
+      // Study files (*-study.json, `bhadyn sweep`) are not cases.
+      if (e.path().extension() == ".json" && !e.path().filename().string().ends_with("-study.json"))
+        out.push_back(e.path());
     }
   }
   std::sort(out.begin(), out.end());

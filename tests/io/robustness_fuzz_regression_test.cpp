@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "bhadyn/io/atomic_file.hpp"
+#include "bhadyn/io/study_file.hpp"
 #include "fuzz/fuzz_checks.hpp"
 
 namespace bhadyn::fuzz {
@@ -74,7 +75,12 @@ TEST(RobustnessFuzzRegression, SeedCorporaPassTheFuzzProperties) {
   for (const fs::path& f : cases)
     EXPECT_EQ(check_case_file(io::read_file(f)), "") << f;
   // The examples must be accepted, not merely rejected cleanly.
+  // (Study files, examples/*-study.json, are read by the study-file reader: docs/file-format.md.)
   for (const fs::path& f : files_in(kRoot / "examples", ".json")) {
+    if (f.filename().string().ends_with("-study.json")) {
+      EXPECT_NO_THROW(io::load_design_study(f, shipped_library())) << f;
+      continue;
+    }
     EXPECT_NO_THROW(io::parse_study_text(io::read_file(f), shipped_library(), case_base_dir(), "x"))
         << f;
   }

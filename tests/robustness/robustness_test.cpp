@@ -87,6 +87,9 @@ std::string replace_number(const json& v, const std::string& bad) {
 
 TEST(RobustnessNonFinite, EveryNumericFieldOfTheExamplesRejectsNanAndInf) {
   std::vector<fs::path> cases = json_files(kRoot / "examples");
+  // Study files (examples/*-study.json) are not cases: tests/io/study_file_test.cpp reads them.
+  std::erase_if(cases,
+                [](const fs::path& f) { return f.filename().string().ends_with("-study.json"); });
   cases.push_back(kRoot / "tests/data/cli_small_case.json");
   std::size_t tried = 0;
   for (const fs::path& file : cases) {
