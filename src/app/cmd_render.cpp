@@ -8,7 +8,10 @@
 
 #include "bhadyn/io/atomic_file.hpp"
 #include "bhadyn/model/error.hpp"
+#include "bhadyn/pro/statics.hpp"
+#include "bhadyn/render/headless.hpp"
 #include "bhadyn/render/plot_catalog.hpp"
+#include "bhadyn/render/scene_view.hpp"
 #include "bhadyn/study/analysis.hpp"
 #include "commands.hpp"
 #include "gui_services.hpp"
@@ -25,10 +28,52 @@ struct RenderOptions {
   float scale = 1.0f;
   double rpm = 0.0;    // [rpm] dynamic-bending-moment: the string speed; 0 = the operating rpm
   std::string layout;  // file for the panels' data -> pixel transforms; empty = none
+  std::string view = "side";  // 3d-view: preset view
+  double md = -1.0;           // [case length unit] 3d-view: section depth; < 0 = largest offset
+  double exaggeration = 1.0;  // [-] 3d-view: radial exaggeration
 };
+
+// The "3D view" screen (render/scene_view.hpp) of the 3D static solution, off-screen.
+int run_render_3d(const RenderOptions& o, int w, int h, const render::UiOptions& ui) {
+  const auto view = render::preset_view_from_name(o.view);
+  if (!view)
+    throw InputError("--view",
+                     "expected " + render::preset_view_names() + ", got '" + o.view + "'");
+  const model::Study study = load_case(o.common);
+  const units::UnitSystem system = display_units(o.common, study);
+  const study::Result r = study::run("statics", study, pro::StaticsOptions::from_study(study));
+  auto statics = std::make_shared<pro::StaticsResult>(r.get<pro::StaticsResult>());
+  if (!statics->report.ok()) {
+    std::cerr << "error: statics: " << status_name(statics->report.status) << ": "
+              << statics->report.message << "\n";
+    return kExitNumerical;
+  }
+  render::HeadlessRenderer renderer(w, h, ui);
+  render::SceneView scene_view(statics, study);
+  scene_view.set_exaggeration(o.exaggeration);
+  const double md = o.md * units::default_unit(units::Dimension::kLength, system).factor;
+  const int node = o.md < 0.0 ? scene_view.default_section_node() : scene_view.node_near(md);
+  const float split = 0.66f * static_cast<float>(w);
+  const render::Camera camera = scene_view.preset(*view, node, split / static_cast<float>(h));
+  renderer.frame([&] {
+    render::draw_scene_screen(scene_view, ImGui::GetBackgroundDrawList(), ImVec2(0, 0),
+                              ImVec2(static_cast<float>(w), static_cast<float>(h)), camera, node,
+                              system);
+  });
+  render::write_png(o.output, renderer.capture());
+  std::cout << "wrote " << o.output << " (" << w << "x" << h << ", 3d-view " << o.view << ")\n";
+  return kExitOk;
+}
 
 int run_render(const RenderOptions& o) {
   const render::PlotEntry* entry = render::find_plot(o.plot);
+  if (o.plot == "3d-view") {
+    const auto [w, h] = parse_size(o.size, "--size");
+    render::UiOptions ui;
+    ui.scale = o.scale;
+    if (!ui.validate()) throw InputError("--scale", "must be within 0.5..4");
+    return run_render_3d(o, w, h, ui);
+  }
   if (entry == nullptr) {
     throw InputError("PLOT", "unknown plot '" + o.plot + "': one of " + render::plot_names());
   }
@@ -68,24 +113,30 @@ int run_render(const RenderOptions& o) {
   return kExitOk;
 }
 
-const Registrar registrar{
-    Command{"render", "Export one plot of a case as PNG (off-screen, no display needed)", 80,
-            [](CLI::App& cmd) -> std::function<int()> {
-              auto o = std::make_shared<RenderOptions>();
-              cmd.add_option("PLOT", o->plot, "Plot: " + render::plot_names())->required();
-              cmd.add_option("CASE", o->common.case_path, "Case file (JSON)")->required();
-              cmd.add_option("-o,--output", o->output, "PNG file to write")->required();
-              cmd.add_option("--size", o->size, "Image size WIDTHxHEIGHT")->capture_default_str();
-              cmd.add_option("--scale", o->scale, "High-DPI scale of fonts and lines")
-                  ->capture_default_str();
-              cmd.add_option("--rpm", o->rpm,
-                             "dynamic-bending-moment: string speed [rpm] (default: operating)");
-              cmd.add_option("--layout", o->layout,
-                             "Also write each panel's data area and data range (text) to FILE");
-              cmd.add_option("--units", o->common.units, "oilfield or si (default: the case's)")
-                  ->check(CLI::IsMember({"oilfield", "si"}));
-              return [o] { return run_render(*o); };
-            }}};
+const Registrar registrar{Command{
+    "render", "Export one plot of a case as PNG (off-screen, no display needed)", 80,
+    [](CLI::App& cmd) -> std::function<int()> {
+      auto o = std::make_shared<RenderOptions>();
+      cmd.add_option("PLOT", o->plot, "Plot: " + render::plot_names() + ", or 3d-view")->required();
+      cmd.add_option("CASE", o->common.case_path, "Case file (JSON)")->required();
+      cmd.add_option("-o,--output", o->output, "PNG file to write")->required();
+      cmd.add_option("--size", o->size, "Image size WIDTHxHEIGHT")->capture_default_str();
+      cmd.add_option("--scale", o->scale, "High-DPI scale of fonts and lines")
+          ->capture_default_str();
+      cmd.add_option("--rpm", o->rpm,
+                     "dynamic-bending-moment: string speed [rpm] (default: operating)");
+      cmd.add_option("--layout", o->layout,
+                     "Also write each panel's data area and data range (text) to FILE");
+      cmd.add_option("--view", o->view, "3d-view: " + render::preset_view_names())
+          ->capture_default_str();
+      cmd.add_option("--md", o->md,
+                     "3d-view: section depth (display length unit; default: largest offset)");
+      cmd.add_option("--exaggeration", o->exaggeration, "3d-view: radial exaggeration")
+          ->capture_default_str();
+      cmd.add_option("--units", o->common.units, "oilfield or si (default: the case's)")
+          ->check(CLI::IsMember({"oilfield", "si"}));
+      return [o] { return run_render(*o); };
+    }}};
 
 }  // namespace
 
