@@ -24,20 +24,12 @@ const std::string* metadata(const scene::Scene& s, const std::string& key) {
   return nullptr;
 }
 
-// Body OD [m] at a node: the larger of the adjacent elements' body ODs.
-double body_diameter(const fem::Mesh& mesh, int node) {
-  double od = 0.0;
-  for (const fem::Element& e : mesh.elements)
-    if (e.node_a == node || e.node_b == node) od = std::max(od, e.section.outer_diameter);
-  return od;
-}
-
 }  // namespace
 
 SceneView::Section SceneView::section_geometry(ImVec2 min, ImVec2 max, int node) const {
   const fem::Mesh& mesh = statics_->model.mesh();
   const double hole = mesh.nodes[node].hole_diameter;  // [m]
-  const double od = body_diameter(mesh, node);         // [m]
+  const double od = body_diameter(node);               // [m]
   const double extent = std::max(hole, od);            // [m]
   const float size = std::min(max.x - min.x, max.y - min.y);
   const double s = extent > 0.0 ? 0.8 * size / extent : 1.0;  // [px/m]
@@ -62,10 +54,16 @@ void SceneView::draw_cross_section(ImDrawList* draw, ImVec2 min, ImVec2 max, int
   const Section g = section_geometry(top, max, node);
   const pro::StaticsNode& n = statics_->nodes[node];
   draw->AddCircleFilled(g.hole_centre, g.hole_radius, IM_COL32(215, 232, 250, 255), 96);
-  draw->AddCircle(g.hole_centre, g.hole_radius, IM_COL32(13, 64, 153, 255), 96, 2.0f);
+  draw->AddCircle(g.hole_centre, g.hole_radius, to_imgui(kHoleOutline), 96, 2.0f);
   const ImU32 steel = to_imgui(scene::kSteelColour);
   draw->AddCircleFilled(g.string_centre, g.string_radius, steel, 96);
-  draw->AddCircle(g.string_centre, g.string_radius, IM_COL32(40, 40, 40, 255), 96, 1.5f);
+  draw->AddCircle(g.string_centre, g.string_radius, to_imgui(kStringOutline), 96, 2.0f);
+  // What touches the wall there when it is larger than the body (tool joint, blades).
+  const double contact_radius = statics_->model.mesh().nodes[node].contact_radius;  // [m]
+  const float contact_px =
+      g.string_radius * static_cast<float>(contact_radius / (0.5 * body_diameter(node)));
+  if (contact_px > g.string_radius + 1.0f)
+    draw->AddCircle(g.string_centre, contact_px, IM_COL32(110, 110, 110, 255), 96, 1.0f);
   // Axis cross of the hole centre.
   const float tick = 0.08f * g.hole_radius;
   const ImU32 grey = IM_COL32(90, 90, 90, 255);
@@ -94,7 +92,7 @@ void SceneView::draw_cross_section(ImDrawList* draw, ImVec2 min, ImVec2 max, int
   draw->AddText(ImVec2(min.x + 6.0f, min.y + 4.0f + line), ink, offset.c_str());
   draw->AddText(ImVec2(min.x + 6.0f, min.y + 4.0f + 2.0f * line), ink, contact.c_str());
   draw->AddText(ImVec2(min.x + 6.0f, min.y + 4.0f + 3.0f * line), IM_COL32(90, 90, 90, 255),
-                "looking uphole, high side up, true scale");
+                "looking uphole, high side up, true scale; thin circle: contact OD");
 }
 
 void SceneView::draw_legend(ImDrawList* draw, ImVec2 min, ImVec2 max) const {

@@ -120,8 +120,9 @@ struct SceneView::GlData {
 struct ViewportCall {
   const SceneView::GlData* gl = nullptr;
   Camera camera;
-  ImVec2 min, max;                       // [px] ImGui coordinates
-  std::vector<Eigen::Vector3d> outline;  // [m] the hole at the cut (empty: none)
+  ImVec2 min, max;                              // [px] ImGui coordinates
+  std::vector<Eigen::Vector3d> outline;         // [m] the hole at the cut (empty: none)
+  std::vector<Eigen::Vector3d> string_outline;  // [m] the string's body at the cut
 };
 
 namespace {
@@ -139,6 +140,17 @@ void set_light() {
   glLightModelfv(GL_LIGHT_MODEL_AMBIENT, ambient);
   glLightfv(GL_LIGHT0, GL_DIFFUSE, diffuse);
   glLightfv(GL_LIGHT0, GL_POSITION, direction);
+}
+
+void line_loop(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& origin,
+               const scene::Rgba& colour) {
+  glColor4f(colour.r, colour.g, colour.b, colour.a);
+  glBegin(GL_LINE_LOOP);
+  for (const Eigen::Vector3d& p : points) {
+    const Eigen::Vector3d q = p - origin;
+    glVertex3d(q.x(), q.y(), q.z());
+  }
+  glEnd();
 }
 
 // Runs inside ImGui's OpenGL2 backend: every GL state it changes is pushed and popped.
@@ -197,13 +209,8 @@ void draw_viewport(const ImDrawList*, const ImDrawCmd* cmd) {
     glDisableClientState(GL_NORMAL_ARRAY);
     glDisableClientState(GL_COLOR_ARRAY);
     glLineWidth(2.0f);
-    glColor4f(0.05f, 0.25f, 0.6f, 1.0f);
-    glBegin(GL_LINE_LOOP);
-    for (const Eigen::Vector3d& p : call->outline) {
-      const Eigen::Vector3d q = p - call->gl->origin;
-      glVertex3d(q.x(), q.y(), q.z());
-    }
-    glEnd();
+    line_loop(call->outline, call->gl->origin, kHoleOutline);
+    line_loop(call->string_outline, call->gl->origin, kStringOutline);
     glEnableClientState(GL_NORMAL_ARRAY);
     glEnableClientState(GL_COLOR_ARRAY);
     glEnable(GL_LIGHTING);
@@ -300,18 +307,23 @@ void SceneView::draw_3d(ImDrawList* draw, ImVec2 min, ImVec2 max, const Camera& 
   call->min = min;
   call->max = max;
   if (cut_outline) {
-    // The hole circle at the cut, a hair in front of the near plane so that it is not clipped.
+    // The hole and the string's body at the cut (its displaced axis at the node), a hair in
+    // front of the near plane so that they are not clipped.
     const int node = node_near_point(camera.target);
-    const double radius = 0.5 * statics_->model.mesh().nodes[node].hole_diameter;  // [m]
-    if (radius > 0.0) {
-      const Eigen::Vector3d a = camera.up, b = camera.right();
-      const Eigen::Vector3d centre = camera.target + (camera.near + 1e-4) * camera.forward;
+    const auto circle = [&camera](const Eigen::Vector3d& at, double radius) {
+      std::vector<Eigen::Vector3d> out;
+      const Eigen::Vector3d centre =
+          at + (camera.near + 1e-4 - (at - camera.target).dot(camera.forward)) * camera.forward;
       constexpr int kPoints = 120;
-      for (int k = 0; k < kPoints; ++k) {
+      for (int k = 0; k < kPoints && radius > 0.0; ++k) {
         const double phi = 2.0 * std::numbers::pi * k / kPoints;
-        call->outline.push_back(centre + radius * (std::cos(phi) * a + std::sin(phi) * b));
+        out.push_back(centre +
+                      radius * (std::cos(phi) * camera.up + std::sin(phi) * camera.right()));
       }
-    }
+      return out;
+    };
+    call->outline = circle(camera.target, 0.5 * statics_->model.mesh().nodes[node].hole_diameter);
+    call->string_outline = circle(scene_.centreline.front()[node], 0.5 * body_diameter(node));
   }
   draw->AddCallback(draw_viewport, call.get());
   draw->AddCallback(ImDrawCallback_ResetRenderState, nullptr);
@@ -320,6 +332,13 @@ void SceneView::draw_3d(ImDrawList* draw, ImVec2 min, ImVec2 max, const Camera& 
                               " x (axial and diameters true) | 3D statics";
   draw->AddText(ImVec2(min.x + 6.0f, max.y - ImGui::GetTextLineHeight() - 4.0f),
                 IM_COL32(20, 20, 20, 255), caption.c_str());
+}
+
+double SceneView::body_diameter(int node) const {
+  double od = 0.0;
+  for (const fem::Element& e : statics_->model.mesh().elements)
+    if (e.node_a == node || e.node_b == node) od = std::max(od, e.section.outer_diameter);
+  return od;
 }
 
 int SceneView::node_near_point(const Eigen::Vector3d& p) const {

@@ -36,6 +36,10 @@ const char* preset_view_name(PresetView v);  // "side", "high-side", "uphole", "
 std::optional<PresetView> preset_view_from_name(std::string_view name);
 std::string preset_view_names();  // "side, high-side, uphole, downhole"
 
+// Outline colours of the cuts (3D uphole/downhole views and the cross-section): tests find them.
+inline constexpr scene::Rgba kHoleOutline{0.05f, 0.25f, 0.6f, 1.0f};
+inline constexpr scene::Rgba kStringOutline{0.0f, 0.0f, 0.0f, 1.0f};
+
 struct ViewportCall;  // one 3D picture waiting for ImGui's render (scene_view.cpp)
 
 struct Camera {
@@ -75,6 +79,8 @@ class SceneView {
 
   // Mesh node nearest to measured depth `md` [m].
   int node_near(double md) const;
+  // Body OD [m] at a mesh node: the larger of the adjacent elements' body ODs.
+  double body_diameter(int node) const;
   // Mesh node whose hole-axis point is nearest to `p` [m].
   int node_near_point(const Eigen::Vector3d& p) const;
   // The node of the largest lateral deflection (the default section).
