@@ -17,6 +17,7 @@ void App::new_study() {
   saved_ = study;
   undo.reset(study);
   result.reset();
+  three_d.reset();
   selected_component = selected_station = -1;
   set_status("New study");
 }
@@ -34,6 +35,7 @@ bool App::open(const std::filesystem::path& file) {
     saved_ = study;
     undo.reset(study);
     result.reset();
+    three_d.reset();
     selected_component = selected_station = -1;
     add_recent(file);
     set_status("Opened " + file.string());

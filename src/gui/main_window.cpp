@@ -3,6 +3,7 @@
 
 #include <imgui_stdlib.h>
 
+#include "bhadyn/gui/panel_3d_view.hpp"
 #include "bhadyn/gui/panel_analysis.hpp"
 #include "bhadyn/gui/panel_bha.hpp"
 #include "bhadyn/gui/panel_gallery.hpp"
@@ -96,7 +97,8 @@ void draw_menus(App& app) {
                                {"Well panel", &pv.well},
                                {"Fluid & operating panel", &pv.operating},
                                {"Analysis panel", &pv.analysis},
-                               {"Gallery panel", &pv.gallery}}) {
+                               {"Gallery panel", &pv.gallery},
+                               {"3D view panel", &pv.three_d}}) {
     if (menu_item(t.label, nullptr, open, true, *t.shown)) *t.shown = !*t.shown;
   }
   if (open) ImGui::EndMenu();
@@ -268,7 +270,8 @@ void draw_app(App& app) {
                         {"Well", pv.well, draw_well_panel},
                         {"Fluid & operating", pv.operating, draw_operating_panel},
                         {"Analysis", pv.analysis, draw_analysis_panel},
-                        {"Gallery", pv.gallery, draw_gallery_panel}};
+                        {"Gallery", pv.gallery, draw_gallery_panel},
+                        {"3D view", pv.three_d, draw_3d_view_panel}};
     for (const Tab& t : tabs) {
       if (!t.shown) continue;
       const bool focus = app.focus_tab == t.name;

@@ -92,7 +92,7 @@ void SceneView::draw_cross_section(ImDrawList* draw, ImVec2 min, ImVec2 max, int
   draw->AddText(ImVec2(min.x + 6.0f, min.y + 4.0f + line), ink, offset.c_str());
   draw->AddText(ImVec2(min.x + 6.0f, min.y + 4.0f + 2.0f * line), ink, contact.c_str());
   draw->AddText(ImVec2(min.x + 6.0f, min.y + 4.0f + 3.0f * line), IM_COL32(90, 90, 90, 255),
-                "looking uphole, high side up, true scale; thin circle: contact OD");
+                "looking uphole, true scale; thin: contact OD");
 }
 
 void SceneView::draw_legend(ImDrawList* draw, ImVec2 min, ImVec2 max) const {

@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -32,7 +33,10 @@ struct PanelVisibility {
   bool operating = true;
   bool analysis = true;
   bool gallery = true;
+  bool three_d = true;
 };
+
+struct ThreeDView;  // the 3D view panel's state (panel_3d_view.cpp)
 
 class App {
  public:
@@ -66,6 +70,7 @@ class App {
   std::optional<AnalysisOutput> result;   // the last analysis (Analysis panel)
   std::optional<AnalysisOutput> gallery;  // the last "gallery" run (Gallery panel)
   int gallery_example = 0;                // index into services().examples
+  std::shared_ptr<ThreeDView> three_d;    // the 3D view (created by its panel)
 
   // [SECTION] actions (also what the menus call). Errors go to the status line, never throw.
   void new_study();
