@@ -127,7 +127,11 @@ void draw_3d_view_panel(App& app) {
   interact(s.camera, size);
   render::draw_scene_screen(*s.view, ImGui::GetWindowDrawList(), p0, p1, s.camera, s.node,
                             app.units);
+  // What the picture states, for scripts (drawn into the picture, not as widgets).
   record_text("radial exaggeration " + units::format_number(s.view->exaggeration(), 4) + " x");
+  record_text("Cross-section at MD " + units::format_quantity(s.view->statics().nodes[s.node].md,
+                                                              units::Dimension::kLength,
+                                                              app.units));
 }
 
 }  // namespace bhadyn::gui

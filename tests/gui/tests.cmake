@@ -188,3 +188,19 @@ function(bhadyn_gallery_test name tag case labels)
 endfunction()
 bhadyn_gallery_test(gui.headless.gallery example ${example_case} "gui;slow")
 bhadyn_gallery_test(gui.headless.gallery_small_case small_case ${gui_case} gui)
+
+# The 3D view (issue 18): exported headless by `render 3d-view` and driven by a GUI script; the
+# geometry is checked in pixels by scene_view_test.cpp (docs/validation.md, "3D view PNG").
+set(erd_case ${PROJECT_SOURCE_DIR}/examples/horizontal-erd-8.5in.json)
+add_test(NAME gui.render.3d_view_uphole COMMAND bash -c
+         "rm -f ${gui_out}/3d_view_uphole.png && ${bhadyn_exe} render 3d-view ${erd_case} --view uphole --size 1000x600 -o ${gui_out}/3d_view_uphole.png && ${png_check_exe} ${gui_out}/3d_view_uphole.png 1000 600")
+set_tests_properties(gui.render.3d_view_uphole PROPERTIES LABELS gui)
+bhadyn_cli_test(gui.render.3d_view_unknown_view 2
+                ARGS render 3d-view ${erd_case} --view sideways -o ${gui_out}/x.png
+                OUTPUT "--view: expected side, high-side, uphole, downhole, got 'sideways'"
+                LABELS gui)
+file(WRITE ${gui_out}/3d_view_session.txt
+     "open ${erd_case}\ntab \"3D view\"\nclick \"Solve statics\"\nexpect \"radial exaggeration 1 x\"\nset 3d.view uphole\nset 3d.exaggeration 20\nexpect \"radial exaggeration 20 x\"\nexpect \"Cross-section at MD\"\nscreenshot ${gui_out}/3d_view_session.png\n")
+add_test(NAME gui.headless.3d_view COMMAND bash -c
+         "rm -f ${gui_out}/3d_view_session.png && ${bhadyn_exe} gui --headless --size 1280x800 --script ${gui_out}/3d_view_session.txt && ${png_check_exe} ${gui_out}/3d_view_session.png 1280 800")
+set_tests_properties(gui.headless.3d_view PROPERTIES LABELS gui)
