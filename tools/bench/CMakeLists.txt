@@ -24,3 +24,12 @@ add_executable(bhadyn_bench_export3d bench_export3d.cpp)
 target_link_libraries(bhadyn_bench_export3d PRIVATE bhadyn::scene bhadyn::io)
 target_compile_definitions(bhadyn_bench_export3d PRIVATE BHADYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 bhadyn_warnings(bhadyn_bench_export3d)
+
+# Hand-run benchmark of the GUI's 3D view: ms per off-screen frame of the 4000 m string of
+# bench_export3d (docs/performance.md).
+if(BHADYN_BUILD_GUI)
+  add_executable(bhadyn_bench_view3d bench_view3d.cpp)
+  target_link_libraries(bhadyn_bench_view3d PRIVATE bhadyn::render bhadyn::io)
+  target_compile_definitions(bhadyn_bench_view3d PRIVATE BHADYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  bhadyn_warnings(bhadyn_bench_view3d)
+endif()
