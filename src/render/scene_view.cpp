@@ -285,13 +285,13 @@ Camera SceneView::preset(PresetView view, int node, double aspect) const {
     c.near = 0.0;
     return c;
   }
-  // A window of 60 hole diameters along the hole about the node (the whole string at true axial
+  // A window of 24 hole diameters along the hole about the node (the whole string at true axial
   // scale is a line: zoom out for it).
   const double hole = std::max(mesh.nodes[node].hole_diameter, 0.05);  // [m]
   c.forward = view == PresetView::kSide ? -rs : -hs;
   c.up = view == PresetView::kSide ? hs : -rs;
   c.target = f.position;
-  c.half_height = std::max(30.0 * hole / std::max(aspect, 0.1), 2.0 * hole);
+  c.half_height = std::max(12.0 * hole / std::max(aspect, 0.1), 2.0 * hole);
   return c;
 }
 

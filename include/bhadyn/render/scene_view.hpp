@@ -87,7 +87,7 @@ class SceneView {
   int default_section_node() const;
   // The preset view about mesh node `node` (hole axis there), fitting a picture of aspect
   // width / height: side (looking from the hole's right side, high side up) and high side (looking
-  // down onto the high side) show 60 hole diameters of hole about the node; uphole and
+  // down onto the high side) show 24 hole diameters of hole about the node; uphole and
   // downhole look along the hole axis from the node (cut there) with the hole diameter times 1.3
   // as the picture height.
   Camera preset(PresetView view, int node, double aspect) const;
