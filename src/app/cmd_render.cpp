@@ -31,6 +31,8 @@ struct RenderOptions {
   std::string view = "side";  // 3d-view: preset view
   double md = -1.0;           // [case length unit] 3d-view: section depth; < 0 = largest offset
   double exaggeration = 1.0;  // [-] 3d-view: radial exaggeration
+  int mode = 0;               // 3d-view: mode number (0 = statics)
+  int frame = 0;              // 3d-view: animation frame of a mode or forced state
 };
 
 // The "3D view" screen (render/scene_view.hpp) of the 3D static solution, off-screen.
@@ -41,22 +43,29 @@ int run_render_3d(const RenderOptions& o, int w, int h, const render::UiOptions&
                      "expected " + render::preset_view_names() + ", got '" + o.view + "'");
   const model::Study study = load_case(o.common);
   const units::UnitSystem system = display_units(o.common, study);
-  const study::Result r = study::run("statics", study, pro::StaticsOptions::from_study(study));
-  auto statics = std::make_shared<pro::StaticsResult>(r.get<pro::StaticsResult>());
-  if (!statics->report.ok()) {
-    std::cerr << "error: statics: " << status_name(statics->report.status) << ": "
-              << statics->report.message << "\n";
+  render::SceneState state;
+  if (o.mode > 0) {
+    state.kind = render::SceneState::Kind::kMode;
+    state.mode = o.mode;
+  } else if (o.rpm > 0.0) {
+    state.kind = render::SceneState::Kind::kForced;
+    state.rpm = o.rpm;
+  }
+  std::string error;
+  std::unique_ptr<render::SceneView> scene_view = render::solve_scene_view(study, state, error);
+  if (scene_view == nullptr) {
+    std::cerr << "error: " << error << "\n";
     return kExitNumerical;
   }
   render::HeadlessRenderer renderer(w, h, ui);
-  render::SceneView scene_view(statics, study);
-  scene_view.set_exaggeration(o.exaggeration);
+  scene_view->set_exaggeration(o.exaggeration);
+  scene_view->set_frame(o.frame);
   const double md = o.md * units::default_unit(units::Dimension::kLength, system).factor;
-  const int node = o.md < 0.0 ? scene_view.default_section_node() : scene_view.node_near(md);
+  const int node = o.md < 0.0 ? scene_view->default_section_node() : scene_view->node_near(md);
   const float split = 0.66f * static_cast<float>(w);
-  const render::Camera camera = scene_view.preset(*view, node, split / static_cast<float>(h));
+  const render::Camera camera = scene_view->preset(*view, node, split / static_cast<float>(h));
   renderer.frame([&] {
-    render::draw_scene_screen(scene_view, ImGui::GetBackgroundDrawList(), ImVec2(0, 0),
+    render::draw_scene_screen(*scene_view, ImGui::GetBackgroundDrawList(), ImVec2(0, 0),
                               ImVec2(static_cast<float>(w), static_cast<float>(h)), camera, node,
                               system);
   });
@@ -124,7 +133,8 @@ const Registrar registrar{Command{
       cmd.add_option("--scale", o->scale, "High-DPI scale of fonts and lines")
           ->capture_default_str();
       cmd.add_option("--rpm", o->rpm,
-                     "dynamic-bending-moment: string speed [rpm] (default: operating)");
+                     "dynamic-bending-moment: string speed [rpm] (default: operating); 3d-view: "
+                     "the forced response at this speed");
       cmd.add_option("--layout", o->layout,
                      "Also write each panel's data area and data range (text) to FILE");
       cmd.add_option("--view", o->view, "3d-view: " + render::preset_view_names())
@@ -133,6 +143,8 @@ const Registrar registrar{Command{
                      "3d-view: section depth (display length unit; default: largest offset)");
       cmd.add_option("--exaggeration", o->exaggeration, "3d-view: radial exaggeration")
           ->capture_default_str();
+      cmd.add_option("--mode", o->mode, "3d-view: show mode N (about the statics)");
+      cmd.add_option("--frame", o->frame, "3d-view: frame of the mode or forced state (from 0)");
       cmd.add_option("--units", o->common.units, "oilfield or si (default: the case's)")
           ->check(CLI::IsMember({"oilfield", "si"}));
       return [o] { return run_render(*o); };

@@ -78,17 +78,20 @@ struct ArrayMesh {
   std::vector<float> normals;    // xyz, unit
   std::vector<float> colours;    // rgba
   std::vector<unsigned> indices;
-  void append(const scene::TriangleMesh& m, const Eigen::Vector3d& origin) {
+  // `frame` picks the vertices of an animated mesh (scene::TriangleMesh::frames).
+  void append(const scene::TriangleMesh& m, const Eigen::Vector3d& origin, int frame) {
     const auto base = static_cast<unsigned>(positions.size() / 3);
-    std::vector<Eigen::Vector3d> n(m.vertices.size(), Eigen::Vector3d::Zero());
+    const std::vector<Eigen::Vector3d>& v =
+        m.frames.empty() ? m.vertices : m.frames[static_cast<std::size_t>(frame)];
+    std::vector<Eigen::Vector3d> n(v.size(), Eigen::Vector3d::Zero());
     for (const auto& t : m.triangles) {
-      const Eigen::Vector3d a = m.vertices[t[0]], b = m.vertices[t[1]], c = m.vertices[t[2]];
+      const Eigen::Vector3d a = v[t[0]], b = v[t[1]], c = v[t[2]];
       const Eigen::Vector3d face = (b - a).cross(c - a);  // twice the area, outwards
       for (int k : t)
         n[k] += face;
     }
-    for (std::size_t i = 0; i < m.vertices.size(); ++i) {
-      const Eigen::Vector3d p = m.vertices[i] - origin;
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      const Eigen::Vector3d p = v[i] - origin;
       const Eigen::Vector3d u = n[i].norm() > 0.0 ? n[i].normalized() : Eigen::Vector3d::UnitZ();
       for (int k = 0; k < 3; ++k) {
         positions.push_back(static_cast<float>(p[k]));
@@ -230,8 +233,9 @@ void draw_viewport(const ImDrawList*, const ImDrawCmd* cmd) {
 
 }  // namespace
 
-SceneView::SceneView(std::shared_ptr<const pro::StaticsResult> statics, model::Study study)
-    : statics_(std::move(statics)), study_(std::move(study)) {
+SceneView::SceneView(std::shared_ptr<const pro::StaticsResult> statics, model::Study study,
+                     SceneBuilder build)
+    : statics_(std::move(statics)), study_(std::move(study)), build_(std::move(build)) {
   BHADYN_ASSERT(statics_ != nullptr && statics_->report.ok(), "SceneView needs a solved statics");
   set_exaggeration(1.0);
 }
@@ -243,11 +247,24 @@ void SceneView::set_exaggeration(double x) {
   o.exaggeration = x;
   o.validate();
   exaggeration_ = x;
-  scene_ = scene::statics_scene(*statics_, study_, o);
+  scene_ = build_ ? build_(o) : scene::statics_scene(*statics_, study_, o);
+  frame_ = std::clamp(frame_, 0, std::max(scene_.frame_count() - 1, 0));
+  make_arrays();
+}
+
+void SceneView::set_frame(int frame) {
+  frame = std::clamp(frame, 0, std::max(scene_.frame_count() - 1, 0));
+  if (frame == frame_) return;
+  frame_ = frame;
+  make_arrays();
+}
+
+void SceneView::make_arrays() {
   gl_ = std::make_unique<GlData>();
   gl_->origin = scene_.origin;
   for (const scene::TriangleMesh& m : scene_.meshes) {
-    (m.material == scene::MaterialKind::kHole ? gl_->hole : gl_->opaque).append(m, scene_.origin);
+    (m.material == scene::MaterialKind::kHole ? gl_->hole : gl_->opaque)
+        .append(m, scene_.origin, frame_);
   }
 }
 
@@ -323,15 +340,27 @@ void SceneView::draw_3d(ImDrawList* draw, ImVec2 min, ImVec2 max, const Camera& 
       return out;
     };
     call->outline = circle(camera.target, 0.5 * statics_->model.mesh().nodes[node].hole_diameter);
-    call->string_outline = circle(scene_.centreline.front()[node], 0.5 * body_diameter(node));
+    call->string_outline = circle(scene_.centreline[static_cast<std::size_t>(frame_)][node],
+                                  0.5 * body_diameter(node));
   }
   draw->AddCallback(draw_viewport, call.get());
   draw->AddCallback(ImDrawCallback_ResetRenderState, nullptr);
   calls_.push_back(std::move(call));
+  std::string state = "3D statics";
+  for (const auto& [key, value] : scene_.metadata)
+    if (key == "state") state = value;
+  if (frame_count() > 1)
+    state += ", frame " + std::to_string(frame_ + 1) + " of " + std::to_string(frame_count());
   const std::string caption = "radial exaggeration " + units::format_number(exaggeration_, 4) +
-                              " x (axial and diameters true) | 3D statics";
-  draw->AddText(ImVec2(min.x + 6.0f, max.y - ImGui::GetTextLineHeight() - 4.0f),
-                IM_COL32(20, 20, 20, 255), caption.c_str());
+                              " x (axial and diameters true) | " + state;
+  const float line = ImGui::GetTextLineHeight();
+  const ImVec2 at(min.x + 6.0f, max.y - line - 4.0f);
+  draw->PushClipRect(min, max, true);
+  draw->AddRectFilled(ImVec2(at.x - 4.0f, at.y - 2.0f),
+                      ImVec2(at.x + ImGui::CalcTextSize(caption.c_str()).x + 4.0f, max.y),
+                      IM_COL32(255, 255, 255, 220));
+  draw->AddText(at, IM_COL32(20, 20, 20, 255), caption.c_str());
+  draw->PopClipRect();
 }
 
 double SceneView::body_diameter(int node) const {

@@ -19,6 +19,7 @@
 #include <imgui.h>
 
 #include <Eigen/Core>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -62,10 +63,31 @@ struct Camera {
 // module comment).
 ImVec2 project(const Camera& camera, const Eigen::Vector3d& p, ImVec2 rect_min, ImVec2 rect_max);
 
-// The static solution and the scene drawn from it, plus what the views need (GPU-ready arrays).
+// Builds the scene of one state at the given options (exaggeration).
+using SceneBuilder = std::function<scene::Scene(const scene::SceneOptions&)>;
+
+// The state a 3D view shows, and what it needs: a mode number (1-based) or a string speed.
+struct SceneState {
+  enum class Kind { kStatics, kMode, kForced };
+  Kind kind = Kind::kStatics;
+  int mode = 1;
+  double rpm = 0.0;  // [rpm]
+};
+
+class SceneView;
+// Runs the analyses of `state` on `study` (study::run, the case's options: statics, modal or a
+// one-point forced response) and makes its view; nullptr with `error` set when an analysis fails
+// or the state does not exist (InputError for bad input is thrown).
+std::unique_ptr<SceneView> solve_scene_view(const model::Study& study, const SceneState& state,
+                                            std::string& error);
+
+// The static solution and the scene drawn from it (or from a mode / forced state about it), plus
+// what the views need (GPU-ready arrays).
 class SceneView {
  public:
-  SceneView(std::shared_ptr<const pro::StaticsResult> statics, model::Study study);
+  // `build` empty: the statics scene.
+  SceneView(std::shared_ptr<const pro::StaticsResult> statics, model::Study study,
+            SceneBuilder build = {});
   ~SceneView();
   SceneView(const SceneView&) = delete;
   SceneView& operator=(const SceneView&) = delete;
@@ -73,6 +95,10 @@ class SceneView {
   // Rebuilds the scene at radial exaggeration `x` (scene::SceneOptions::validate rules).
   void set_exaggeration(double x);
   double exaggeration() const { return exaggeration_; }
+  // Animation frame shown (mode, forced: 0 .. frame_count() - 1; statics has one).
+  void set_frame(int frame);
+  int frame() const { return frame_; }
+  int frame_count() const { return scene_.frame_count(); }
   const scene::Scene& scene() const { return scene_; }
   const pro::StaticsResult& statics() const { return *statics_; }
   const model::Study& study() const { return study_; }
@@ -115,8 +141,11 @@ class SceneView {
  private:
   std::shared_ptr<const pro::StaticsResult> statics_;
   model::Study study_;
+  SceneBuilder build_;
   double exaggeration_ = 1.0;
+  int frame_ = 0;
   scene::Scene scene_;
+  void make_arrays();
   std::unique_ptr<GlData> gl_;
   std::vector<std::unique_ptr<ViewportCall>> calls_;  // alive until the frame is drawn
   int calls_frame_ = -1;                              // ImGui frame of calls_
