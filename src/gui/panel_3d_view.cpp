@@ -21,6 +21,11 @@ struct ThreeDView {
   int node = 0;    // section node
   float exaggeration = 1.0f;
   double section_md = 0.0;  // [m]
+  int state = 0;            // 0 statics, 1 mode, 2 forced
+  int mode = 1;             // mode number
+  int rpm = 120;            // [rpm] forced response
+  int frame = 0;            // animation frame shown
+  bool animate = false;
   bool camera_set = false;  // false until the first frame fits the preset
 };
 
@@ -32,24 +37,54 @@ constexpr render::PresetView kPresets[] = {render::PresetView::kSide, render::Pr
 
 void solve(App& app, ThreeDView& s) {
   try {
-    const study::Result r =
-        study::run("statics", app.study, pro::StaticsOptions::from_study(app.study));
-    auto statics = std::make_shared<pro::StaticsResult>(r.get<pro::StaticsResult>());
-    if (!statics->report.ok()) {
-      app.set_status("3D view: statics " + std::string(status_name(statics->report.status)) + ": " +
-                         statics->report.message,
-                     true);
+    render::SceneState state;
+    state.kind = s.state == 1   ? render::SceneState::Kind::kMode
+                 : s.state == 2 ? render::SceneState::Kind::kForced
+                                : render::SceneState::Kind::kStatics;
+    state.mode = s.mode;
+    state.rpm = s.rpm;
+    std::string error;
+    std::unique_ptr<render::SceneView> view = render::solve_scene_view(app.study, state, error);
+    if (view == nullptr) {
+      app.set_status("3D view: " + error, true);
       return;
     }
-    s.view = std::make_unique<render::SceneView>(statics, app.study);
+    s.view = std::move(view);
     s.view->set_exaggeration(s.exaggeration);
+    s.frame = 0;
     s.node = s.view->default_section_node();
-    s.section_md = statics->nodes[s.node].md;
+    s.section_md = s.view->statics().nodes[s.node].md;
     s.camera_set = false;
-    app.set_status("3D view: statics solved, " + std::to_string(statics->nodes.size()) + " nodes");
+    app.set_status("3D view: solved, " + std::to_string(s.view->statics().nodes.size()) +
+                   " nodes, " + std::to_string(s.view->frame_count()) + " frame(s)");
   } catch (const std::exception& e) {
     app.set_status(std::string("3D view: ") + e.what(), true);
   }
+}
+
+// State to solve (statics, a mode, the forced response at an rpm) and its animation frame.
+void state_controls(App& app, ThreeDView& s) {
+  ImGui::SetNextItemWidth(11.0f * ImGui::GetFontSize());
+  combo("State##3d", "3d.state", &s.state, {"3D statics", "mode N", "forced at rpm"});
+  if (s.state == 1) {
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(7.0f * ImGui::GetFontSize());
+    input_int("Mode##3d", "3d.mode", &s.mode, 1, 100);
+  } else if (s.state == 2) {
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(7.0f * ImGui::GetFontSize());
+    input_int("rpm##3d", "3d.rpm", &s.rpm, 1, 1000);
+  }
+  ImGui::SameLine();
+  if (button("Solve##3d", !app.runner.busy())) solve(app, s);
+  if (s.view == nullptr || s.view->frame_count() < 2) return;
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(7.0f * ImGui::GetFontSize());
+  input_int("Frame##3d", "3d.frame", &s.frame, 0, s.view->frame_count() - 1);
+  ImGui::SameLine();
+  checkbox("Animate##3d", "3d.animate", &s.animate);
+  if (s.animate && ImGui::GetFrameCount() % 6 == 0) s.frame = (s.frame + 1) % s.view->frame_count();
+  s.view->set_frame(s.frame);
 }
 
 // Mouse on the 3D picture: left drag orbits, right drag pans, the wheel zooms.
@@ -90,10 +125,9 @@ void exaggeration_control(ThreeDView& s) {
 void draw_3d_view_panel(App& app) {
   if (!app.three_d) app.three_d = std::make_shared<ThreeDView>();
   ThreeDView& s = *app.three_d;
-  if (button("Solve statics##3d")) solve(app, s);
-  ImGui::SameLine();
+  state_controls(app, s);
   if (!s.view) {
-    text_disabled("Press \"Solve statics\" to see the BHA in the hole (the 3D static solution).");
+    text_disabled("Choose a state and press \"Solve\" to see the BHA in the hole.");
     return;
   }
   text_disabled("left drag: orbit, right drag: pan, wheel: zoom");

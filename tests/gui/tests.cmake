@@ -200,7 +200,14 @@ bhadyn_cli_test(gui.render.3d_view_unknown_view 2
                 OUTPUT "--view: expected side, high-side, uphole, downhole, got 'sideways'"
                 LABELS gui)
 file(WRITE ${gui_out}/3d_view_session.txt
-     "open ${erd_case}\ntab \"3D view\"\nclick \"Solve statics\"\nexpect \"radial exaggeration 1 x\"\nset 3d.view uphole\nset 3d.exaggeration 20\nexpect \"radial exaggeration 20 x\"\nexpect \"Cross-section at MD\"\nscreenshot ${gui_out}/3d_view_session.png\n")
+     "open ${erd_case}\ntab \"3D view\"\nclick \"Solve\"\nexpect \"radial exaggeration 1 x\"\nset 3d.view uphole\nset 3d.exaggeration 20\nexpect \"radial exaggeration 20 x\"\nexpect \"Cross-section at MD\"\nscreenshot ${gui_out}/3d_view_session.png\n")
 add_test(NAME gui.headless.3d_view COMMAND bash -c
          "rm -f ${gui_out}/3d_view_session.png && ${bhadyn_exe} gui --headless --size 1280x800 --script ${gui_out}/3d_view_session.txt && ${png_check_exe} ${gui_out}/3d_view_session.png 1280 800")
 set_tests_properties(gui.headless.3d_view PROPERTIES LABELS gui)
+# A mode in the 3D view: frames, the frame in the caption (the motor example's mode 1).
+set(motor_case_3d ${PROJECT_SOURCE_DIR}/examples/motor-6.75in-near-vertical.json)
+file(WRITE ${gui_out}/3d_view_mode.txt
+     "open ${motor_case_3d}\ntab \"3D view\"\nset 3d.state \"mode N\"\nset 3d.mode 1\nclick \"Solve\"\nexpect \"3D view: solved\"\nset 3d.frame 3\nset 3d.view uphole\nscreenshot ${gui_out}/3d_view_mode.png\n")
+add_test(NAME gui.headless.3d_view_mode COMMAND bash -c
+         "rm -f ${gui_out}/3d_view_mode.png && ${bhadyn_exe} gui --headless --size 1280x800 --script ${gui_out}/3d_view_mode.txt && ${png_check_exe} ${gui_out}/3d_view_mode.png 1280 800")
+set_tests_properties(gui.headless.3d_view_mode PROPERTIES LABELS gui ENVIRONMENT ${example_env})
