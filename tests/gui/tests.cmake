@@ -204,6 +204,13 @@ file(WRITE ${gui_out}/3d_view_session.txt
 add_test(NAME gui.headless.3d_view COMMAND bash -c
          "rm -f ${gui_out}/3d_view_session.png && ${bhadyn_exe} gui --headless --size 1280x800 --script ${gui_out}/3d_view_session.txt && ${png_check_exe} ${gui_out}/3d_view_session.png 1280 800")
 set_tests_properties(gui.headless.3d_view PROPERTIES LABELS gui)
+# The same in a real GLFW window under Xvfb (its own GL context, with a depth buffer).
+string(REPLACE "3d_view_session.png" "3d_view_window.png" window_3d_script
+       "open ${erd_case}\ntab \"3D view\"\nclick \"Solve\"\nset 3d.view uphole\nexpect \"radial exaggeration 1 x\"\nscreenshot ${gui_out}/3d_view_session.png\n")
+file(WRITE ${gui_out}/3d_view_window.txt "${window_3d_script}")
+add_test(NAME gui.window.xvfb_3d_view COMMAND bash -c
+         "rm -f ${gui_out}/3d_view_window.png && ${xvfb_run} ${bhadyn_exe} gui --size 1280x800 --script ${gui_out}/3d_view_window.txt && ${png_check_exe} ${gui_out}/3d_view_window.png 1280 800")
+set_tests_properties(gui.window.xvfb_3d_view PROPERTIES LABELS gui)
 # A mode in the 3D view: frames, the frame in the caption (the motor example's mode 1).
 set(motor_case_3d ${PROJECT_SOURCE_DIR}/examples/motor-6.75in-near-vertical.json)
 file(WRITE ${gui_out}/3d_view_mode.txt
