@@ -72,7 +72,9 @@ expect "Vertical section (azimuth"
   EXPECT_DOUBLE_EQ(app.study.bha.components[2].od, app.study.bha.components[1].od);  // undone
   ASSERT_TRUE(app.result.has_value());
   EXPECT_TRUE(app.result->report.ok());
-  EXPECT_EQ(app.status(), "Study check: valid, 0 warnings");
+  // One warning: 25 klbf on the bit is more than the BHA's buoyed weight along this 30 deg hole
+  // (the neutral point is in the pipe above it; model::validate, issue 16).
+  EXPECT_EQ(app.status(), "Study check: valid, 1 warning");
 
   // The screenshot: size, not blank, the plots' series colour in the lower half, text on top.
   const render::Image img = d.capture();

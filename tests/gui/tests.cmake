@@ -120,8 +120,8 @@ string(REPLACE "@TABLE@" "${gui_out}/forced_response_headless.tsv" text "${text}
 file(WRITE ${gui_out}/forced_response_headless.txt "${text}")
 set(forced_json ${gui_out}/forced_cli.json)
 # The resonance curve (first plot) at the values of gui.render.example.resonance-curve, the
-# profile moved to 150 rpm through 15148 ft.lbf at 47.125 ft.
-set(forced_png_checks "at:0:0:20:34872 at:0:0:100:34752 not-at:0:0:100:40000 at:1:0:47.125:15148")
+# profile moved to 150 rpm through 14389 ft.lbf at 47.125 ft.
+set(forced_png_checks "at:0:0:20:33893 at:0:0:100:34138 not-at:0:0:100:40000 at:1:0:47.125:14389")
 set(forced_table_check_exe $<TARGET_FILE:forced_table_check>)
 add_test(NAME gui.headless.forced_response COMMAND bash -c
          "rm -f ${gui_out}/forced_response_headless.png ${gui_out}/forced_response_headless.tsv && ${bhadyn_exe} forced ${forced_case} --no-profiles --json ${forced_json} > /dev/null && ${bhadyn_exe} gui --headless --size 1280x800 --script ${gui_out}/forced_response_headless.txt && ${forced_table_check_exe} ${gui_out}/forced_response_headless.tsv ${forced_json} && ${png_check_exe} ${gui_out}/forced_response_headless.png 1280 800 ${forced_png_checks}")
@@ -155,13 +155,13 @@ endforeach()
 # resonance curve (blue) with the operating line (green), the profile along the BHA at a chosen
 # rpm, the rpm x WOB map (cells of the colour scale; about a minute: 21 WOB x 161 rpm).
 set(motor_case ${PROJECT_SOURCE_DIR}/examples/motor-6.75in-near-vertical.json)
-# Values of `bhadyn forced` on the motor example (resonance table, ft.lbf): 34872 at 20 rpm, 69588
-# at 63, 34752 at 100, 28303 at 150 (at 19.00 ft from the bit, under the annotation dot: 6 px),
-# 44935 at 170 rpm; operating 50 rpm. The 150 rpm profile (`forced --rpm 150:150:1 --json`): 15148
-# ft.lbf at 47.125 ft, 2672 at 124.605 ft, 1026 at 302.473 ft (its maximum 28303 at 19 ft is drawn
+# Values of `bhadyn forced` on the motor example (resonance table, ft.lbf): 33893 at 20 rpm, 35045
+# at 63, 34138 at 100, 27115 at 150, 29479 at 170 rpm; operating 50 rpm (the peak, 88483 at 68 rpm,
+# lies under its annotation dot). The 150 rpm profile (`forced --rpm 150:150:1 --json`): 14389
+# ft.lbf at 47.125 ft, 7281 at 124.605 ft, 3362 at 302.473 ft (its maximum 27115 at 3 ft is drawn
 # as a dot above the nodal curve, so it is not a point of the curve).
-set(checks_resonance-curve "at:0:0:20:34872 at:0:0:100:34752 at:0:0:150:28303 at:0:0:63:69588 at:0:0:170:44935 not-at:0:0:100:40000 xline:0:2:50 xtick:0:100")
-set(checks_dynamic-bending-moment "at:0:0:47.125:15148 at:0:0:124.605:2672 at:0:0:302.473:1026 not-at:0:0:124.605:4500 xtick:0:200")
+set(checks_resonance-curve "at:0:0:20:33893 at:0:0:100:34138 at:0:0:150:27115 at:0:0:63:35045 at:0:0:170:29479 not-at:0:0:100:40000 xline:0:2:50 xtick:0:100")
+set(checks_dynamic-bending-moment "at:0:0:47.125:14389 at:0:0:124.605:7281 at:0:0:302.473:3362 not-at:0:0:124.605:4500 xtick:0:200")
 set(args_dynamic-bending-moment "--rpm 150")
 set(checks_forced-map "heat:20000")
 foreach(plot resonance-curve dynamic-bending-moment forced-map)

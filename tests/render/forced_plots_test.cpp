@@ -241,15 +241,31 @@ TEST_F(ForcedPlots, ResonanceCurveIsTheSweepWithCriticalSpeedsAndThreshold) {
   Image img = render_panels({of}, 1100, 480, {}, &layouts);
   const ts::PlotFrame f = ts::frame_of(layouts[0]);
   // (The last point lies on the frame's right edge.)
-  for (const pro::ForcedPoint& p : r.points) {
+  // (The peak's annotation dot is drawn over its point: checked as the peak, not as the curve.)
+  const int peak = r.peak_index();
+  for (std::size_t i = 0; i < r.points.size(); ++i) {
+    const pro::ForcedPoint& p = r.points[i];
     if (!p.ok() || p.string_speed / units::kRpm > f.x_max - 1.0) continue;
+    if (static_cast<int>(i) == peak) {
+      EXPECT_GT(
+          ts::count_dark(
+              img, {static_cast<int>(f.px(p.string_speed / units::kRpm)) - 3,
+                    static_cast<int>(f.py(p.max_bending_moment / units::kFootPoundForce)) - 3,
+                    static_cast<int>(f.px(p.string_speed / units::kRpm)) + 4,
+                    static_cast<int>(f.py(p.max_bending_moment / units::kFootPoundForce)) + 4}),
+          10)
+          << "the peak's dot";
+      continue;
+    }
     EXPECT_TRUE(ts::plotted_at(img, f, series_color(0), p.string_speed / units::kRpm,
                                p.max_bending_moment / units::kFootPoundForce))
         << p.string_speed / units::kRpm << " rpm";
   }
   const double threshold_ftlbf = 60000.0 / units::kFootPoundForce;
-  for (double rpm : {45.0, 110.0, 175.0})
-    EXPECT_TRUE(ts::plotted_at(img, f, series_color(1), rpm, threshold_ftlbf, 2)) << rpm;
+  // The dashed threshold line covers about half of its row (the labels and the legend sit on
+  // other rows); 5 px below it is not there (its label is above).
+  EXPECT_GT(ts::row_share(img, f, series_color(1), 20, f.py(threshold_ftlbf)), 0.35);
+  EXPECT_LT(ts::row_share(img, f, series_color(1), 20, f.py(threshold_ftlbf) + 5), 0.05);
   EXPECT_GT(ts::column_share(img, f, series_color(2), 20, f.px(50.0)), 0.35);
   for (const model::CriticalSpeed& c : r.critical_speeds) {
     if (c.multiple == 1 && c.kind == pro::ModeKind::kLateral && c.rpm >= 40.0 && c.rpm <= 180.0) {

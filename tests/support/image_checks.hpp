@@ -90,6 +90,27 @@ inline bool is_color(const std::uint8_t* p, render::Rgba c, int tolerance) {
          std::abs(p[2] - c.b) <= tolerance;
 }
 
+// Pixel p is colour c drawn over white with a coverage of at least `min_coverage`: an
+// anti-aliased line that falls between two pixel columns (or rows) is drawn half into each, so
+// neither holds c itself. p = 255 - a (255 - c) per channel, a estimated from the channels where c
+// differs from white, then p must match that blend within `tolerance`.
+inline bool is_color_covered(const std::uint8_t* p, render::Rgba c, int tolerance,
+                             double min_coverage = 0.5) {
+  const int want[3] = {c.r, c.g, c.b};
+  double num = 0.0, den = 0.0;
+  for (int k = 0; k < 3; ++k) {
+    num += (255.0 - p[k]) * (255.0 - want[k]);
+    den += (255.0 - want[k]) * (255.0 - want[k]);
+  }
+  if (den <= 0.0) return is_color(p, c, tolerance);
+  const double a = std::min(1.0, num / den);  // least-squares coverage
+  if (a < min_coverage) return false;
+  for (int k = 0; k < 3; ++k) {
+    if (std::abs(p[k] - (255.0 - a * (255.0 - want[k]))) > tolerance) return false;
+  }
+  return true;
+}
+
 inline Region clip(const render::Image& img, Region r) {
   return {std::max(r.x0, 0), std::max(r.y0, 0), std::min(r.x1, img.width),
           std::min(r.y1, img.height)};
@@ -104,7 +125,7 @@ inline double distance_to_color(const render::Image& img, render::Rgba c, int to
   double best = -1.0;
   for (int j = r.y0; j < r.y1; ++j) {
     for (int i = r.x0; i < r.x1; ++i) {
-      if (!is_color(img.pixel(i, j), c, tolerance)) continue;
+      if (!is_color_covered(img.pixel(i, j), c, tolerance)) continue;
       const double d = std::hypot(i + 0.5 - x, j + 0.5 - y);
       if (best < 0.0 || d < best) best = d;
     }
@@ -129,13 +150,32 @@ inline double column_share(const render::Image& img, const PlotFrame& f, render:
   int hit = 0;
   for (int y = a.y0; y < a.y1; ++y) {
     for (int x = std::max(cx - 1, 0); x <= std::min(cx + 1, img.width - 1); ++x) {
-      if (is_color(img.pixel(x, y), c, tolerance)) {
+      if (is_color_covered(img.pixel(x, y), c, tolerance)) {
         ++hit;
         break;
       }
     }
   }
   return static_cast<double>(hit) / (a.y1 - a.y0);
+}
+
+// Share of the data area's columns (0..1) in which row `row` (+-1 px) holds colour c: a
+// horizontal reference line (dashed lines cover about half).
+inline double row_share(const render::Image& img, const PlotFrame& f, render::Rgba c, int tolerance,
+                        double row) {
+  const Region a = clip(img, f.area());
+  const int cy = static_cast<int>(std::floor(row));
+  if (a.x1 <= a.x0 || cy < 0 || cy >= img.height) return 0.0;
+  int hit = 0;
+  for (int x = a.x0; x < a.x1; ++x) {
+    for (int y = std::max(cy - 1, 0); y <= std::min(cy + 1, img.height - 1); ++y) {
+      if (is_color_covered(img.pixel(x, y), c, tolerance)) {
+        ++hit;
+        break;
+      }
+    }
+  }
+  return static_cast<double>(hit) / (a.x1 - a.x0);
 }
 
 // An x band [from, to] of colour c: columns 3 px inside each edge are mostly band colour, columns
