@@ -290,8 +290,12 @@ model::DesignStudy parse_unchecked(const nlohmann::json& doc, const ToolLibrary&
   top.require("base_case");
   top.string("base_case", base);
   const std::filesystem::path base_path = base_dir / base;
-  if (!std::filesystem::exists(base_path)) {
-    throw InputError("base_case", "no case file " + base_path.string());
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(base_path, ec)) {
+    throw InputError("base_case",
+                     "expected a case file (relative to the study file), found no "
+                     "file " +
+                         base_path.string());
   }
   d.base = load_study(base_path, library);
   d.sections = parse_sections(top, d.base.bha.components.size());
@@ -340,10 +344,16 @@ model::DesignStudy parse_design_study(const nlohmann::json& doc, const ToolLibra
   }
 }
 
+model::DesignStudy parse_design_study_text(const std::string& text, const ToolLibrary& library,
+                                           const std::filesystem::path& base_dir,
+                                           const std::string& file_label) {
+  return parse_design_study(detail::parse_json_text(text, file_label), library, base_dir,
+                            file_label);
+}
+
 model::DesignStudy load_design_study(const std::filesystem::path& path,
                                      const ToolLibrary& library) {
-  return parse_design_study(detail::parse_json_text(read_file(path), path.string()), library,
-                            path.parent_path(), path.string());
+  return parse_design_study_text(read_file(path), library, path.parent_path(), path.string());
 }
 
 model::DesignStudy load_design_study(const std::filesystem::path& path) {

@@ -9,7 +9,8 @@
 #   survey_csv: one byte (odd: SI default units) + the CSV text;
 #   quantity: three bytes (dimension index, unit system, flavour) + the text;
 #   gui_script: the script as is;
-#   witsml: the XML document as is (seeds in tests/data/witsml/).
+#   witsml: the XML document as is (seeds in tests/data/witsml/);
+#   study_file: the study file as is (base_case resolved in examples/).
 set -euo pipefail
 target=${1:?usage: corpus.sh TARGET OUTDIR}
 out=${2:?usage: corpus.sh TARGET OUTDIR}
@@ -126,6 +127,21 @@ $v "; done
       done
     } | sort -u >"$dict"
     ;;
+  study_file)
+    # Seeds: the shipped study (its base case is next to it, in examples/, where the fuzz target
+    # resolves base_case) and the saved regression inputs.
+    copy_seeds '' s "$root"/examples/*-study.json "${regressions[@]}"
+    {
+      field_names | while read -r k; do emit "$k"; emit "\"$k\":"; done
+      unit_names | while read -r u; do emit " $u\""; done
+      for t in '{' '}' '[' ']' ':' ',' 'null' 'true' 'false' '"bhadyn_study": 1' \
+        '"base_case": "motor-6.75in-near-vertical.json"' '"base_case": "rotary-pendulum-12in.json"' \
+        '"change": "' 'add_stabilizer' 'move_stabilizer' 'remove_stabilizer' 'stabilizer_gauge' \
+        'swap_component' 'component_length' 'rpm' 'wob' 'flow_rate' 'mud_weight' '1e308' '-0'; do
+        emit "$t"
+      done
+    } | sort -u >"$dict"
+    ;;
   witsml)
     copy_seeds '' s "$root"/tests/data/witsml/*.xml "${regressions[@]}"
     {
@@ -141,7 +157,7 @@ $v "; done
     ;;
   *)
     echo "corpus.sh: unknown target '$target' (case_file, quantity, survey_csv, tool_library," \
-      "gui_script, witsml)" >&2
+      "gui_script, witsml, study_file)" >&2
     exit 2
     ;;
 esac

@@ -10,6 +10,7 @@
 // study. Any other exception, an AssertionError (a bhadyn bug), a crash, a leak, a hang or a
 // sanitizer report is a failure. Each check returns "" on success, else what went wrong.
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -20,6 +21,7 @@
 
 #include "bhadyn/io/case_file.hpp"
 #include "bhadyn/io/quantity.hpp"
+#include "bhadyn/io/study_file.hpp"
 #include "bhadyn/io/survey_csv.hpp"
 #include "bhadyn/io/tool_library.hpp"
 #include "bhadyn/model/error.hpp"
@@ -180,6 +182,37 @@ inline std::string check_tool_library(std::string_view data) {
       /*needs_file=*/true);
   if (!verdict.empty()) return verdict;
   if (lib.entries().size() != count) return "a rejected document changed the library";
+  return "";
+}
+
+// Study files (io/study_file): the base case resolves next to the examples. An accepted study is
+// usable: every variant (the first 64) either applies to a valid case or is refused with an
+// InputError naming its field (model::apply_variant), as `bhadyn sweep` reports a bad variant.
+inline std::string check_study_file(std::string_view data) {
+  model::DesignStudy study;
+  bool accepted = false;
+  std::string verdict = run_guarded(
+      [&]() -> std::string {
+        study = io::parse_design_study_text(std::string(data), shipped_library(), case_base_dir(),
+                                            kFuzzLabel);
+        accepted = true;
+        return "";
+      },
+      /*needs_file=*/true);
+  if (!verdict.empty() || !accepted) return verdict;
+  if (study.variants.empty() || study.variants.front().name != "base") {
+    return "an accepted study has no base variant first";
+  }
+  const std::size_t n = std::min<std::size_t>(study.variants.size(), 64);
+  for (std::size_t i = 0; i < n; ++i) {
+    verdict = run_guarded(
+        [&]() -> std::string {
+          (void)model::apply_variant(study.base, study.variants[i]);
+          return "";
+        },
+        /*needs_file=*/false);
+    if (!verdict.empty()) return "variant " + study.variants[i].name + ": " + verdict;
+  }
   return "";
 }
 

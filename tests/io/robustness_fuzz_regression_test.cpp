@@ -79,6 +79,7 @@ TEST(RobustnessFuzzRegression, SeedCorporaPassTheFuzzProperties) {
   for (const fs::path& f : files_in(kRoot / "examples", ".json")) {
     if (f.filename().string().ends_with("-study.json")) {
       EXPECT_NO_THROW(io::load_design_study(f, shipped_library())) << f;
+      EXPECT_EQ(check_study_file(io::read_file(f)), "") << f;  // every variant applies
       continue;
     }
     EXPECT_NO_THROW(io::parse_study_text(io::read_file(f), shipped_library(), case_base_dir(), "x"))

@@ -27,5 +27,9 @@ model::DesignStudy load_design_study(const std::filesystem::path& path);  // def
 model::DesignStudy parse_design_study(const nlohmann::json& doc, const ToolLibrary& library,
                                       const std::filesystem::path& base_dir,
                                       const std::string& file_label);
+// The same from the file's text (JSON syntax errors name `file_label`, line and column).
+model::DesignStudy parse_design_study_text(const std::string& text, const ToolLibrary& library,
+                                           const std::filesystem::path& base_dir,
+                                           const std::string& file_label);
 
 }  // namespace bhadyn::io
