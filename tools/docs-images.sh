@@ -41,4 +41,5 @@ PY
 "$BHADYN" render 3d-view "$motor" --view side --exaggeration 3 --size 1100x600 \
   -o "$out/render_3d_view_side.png"
 "$BHADYN" gui --headless --size 1280x800 --script "$out/gui_tour.txt"
+rm -f "$out"/*.png.layout  # the screenshots' panel layouts (for the tests), not pictures
 echo "docs-images: wrote $(ls "$out"/*.png | wc -l) pictures in $out"
