@@ -11,7 +11,6 @@
 #include <cstdio>
 #include <memory>
 #include <nlohmann/json.hpp>
-#include <regex>
 #include <set>
 #include <string>
 #include <vector>
@@ -70,9 +69,20 @@ bool has_unit_suffix(const std::string& key) {
 // Keys of the objects below a map keyed by data (sensor names, excitation labels).
 const std::set<std::string> kDataMaps = {"sensors", "coverage_rpm", "helical_loads_n"};
 
+// [a-z][a-z0-9]*(_[a-z0-9]+)*, by hand: std::regex trips gcc 12's -Wmaybe-uninitialized under
+// the sanitizers (docs/reliability.md S3, S5 are the same kind of false positive).
+bool is_snake_case(const std::string& key) {
+  if (key.empty() || key.front() < 'a' || key.front() > 'z' || key.back() == '_') return false;
+  for (std::size_t i = 0; i < key.size(); ++i) {
+    const char c = key[i];
+    const bool word = (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9');
+    if (!word && !(c == '_' && key[i - 1] != '_')) return false;
+  }
+  return true;
+}
+
 void check_keys(const nlohmann::json& v, const std::string& path, bool data_keys,
                 bool unit_from_parent, std::vector<std::string>& bad) {
-  static const std::regex snake("[a-z][a-z0-9]*(_[a-z0-9]+)*");
   if (v.is_array()) {
     for (std::size_t i = 0; i < v.size(); ++i)
       check_keys(v[i], path + "[" + std::to_string(i) + "]", false, unit_from_parent, bad);
@@ -82,7 +92,7 @@ void check_keys(const nlohmann::json& v, const std::string& path, bool data_keys
   const bool has_unit_member = v.contains("unit");
   for (const auto& [key, child] : v.items()) {
     const std::string p = path + "." + key;
-    if (!data_keys && !std::regex_match(key, snake)) bad.push_back(p + ": not snake_case");
+    if (!data_keys && !is_snake_case(key)) bad.push_back(p + ": not snake_case");
     if (!data_keys && is_number(child) && !has_unit_suffix(key) && !has_unit_member &&
         !unit_from_parent && kDimensionless.count(key) == 0) {
       bad.push_back(p + ": a number without a unit suffix (or list it as dimensionless)");
