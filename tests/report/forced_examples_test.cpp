@@ -16,6 +16,7 @@
 #include "bhadyn/pro/forced_map.hpp"
 #include "bhadyn/pro/forced_response.hpp"
 #include "bhadyn/report/forced_report.hpp"
+#include "support/run_bhadyn.hpp"
 
 namespace bhadyn {
 namespace {
@@ -85,16 +86,7 @@ TEST(ForcedExamples, MotorTopStabilizerLowersMotorPeakMoment) {
   EXPECT_LT(peaks[1].moment, 0.5 * peaks[0].moment);
 }
 
-std::string run(const std::string& args, int& rc) {
-  const std::string cmd = std::string(BHADYN_BINARY) + " " + args + " 2>/dev/null";
-  std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(cmd.c_str(), "r"), pclose);
-  std::string out;
-  std::array<char, 4096> buf{};
-  while (pipe && fgets(buf.data(), buf.size(), pipe.get()) != nullptr)
-    out += buf.data();
-  rc = pipe ? WEXITSTATUS(pclose(pipe.release())) : -1;
-  return out;
-}
+constexpr auto run = test_support::run_bhadyn;  // stdout of `bhadyn ARGS`
 
 // `bhadyn forced CASE --rpm FROM:TO:STEP --json -`: the issue's JSON keys, one profile per rpm.
 TEST(ForcedCli, ForcedJsonHasTheIssueKeys) {

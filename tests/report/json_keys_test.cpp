@@ -15,21 +15,13 @@
 #include <string>
 #include <vector>
 
+#include "support/run_bhadyn.hpp"
+
 namespace {
 
 const std::string kExamples = BHADYN_SOURCE_DIR "/examples/";
 
-std::string run(const std::string& args, int& rc) {
-  const std::string cmd = "BHADYN_TOOL_LIBRARY=" BHADYN_SOURCE_DIR "/tool_library " +
-                          std::string(BHADYN_BINARY) + " " + args + " 2>/dev/null";
-  std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(cmd.c_str(), "r"), pclose);
-  std::string out;
-  std::array<char, 4096> buf{};
-  while (pipe && fgets(buf.data(), buf.size(), pipe.get()) != nullptr)
-    out += buf.data();
-  rc = pipe ? WEXITSTATUS(pclose(pipe.release())) : -1;
-  return out;
-}
+constexpr auto run = bhadyn::test_support::run_bhadyn;  // stdout of `bhadyn ARGS`
 
 const std::vector<std::string> kUnitSuffixes = {
     "_m",   "_n",          "_nm",      "_pa",        "_s",          "_deg",

@@ -18,6 +18,7 @@
 
 #include "bhadyn/io/case_file.hpp"
 #include "bhadyn/model/units.hpp"
+#include "support/run_bhadyn.hpp"
 
 namespace bhadyn {
 namespace {
@@ -27,17 +28,7 @@ namespace fs = std::filesystem;
 const std::string kCase = std::string(BHADYN_SOURCE_DIR) + "/examples/rotary-pendulum-12in.json";
 const std::string kLibrary = std::string(BHADYN_SOURCE_DIR) + "/tool_library";
 
-std::string run(const std::string& args, int& rc) {
-  const std::string cmd = "BHADYN_TOOL_LIBRARY=" + kLibrary + " " + std::string(BHADYN_BINARY) +
-                          " " + args + " 2>/dev/null";
-  std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(cmd.c_str(), "r"), pclose);
-  std::string out;
-  std::array<char, 4096> buf{};
-  while (pipe && fgets(buf.data(), buf.size(), pipe.get()) != nullptr)
-    out += buf.data();
-  rc = pipe ? WEXITSTATUS(pclose(pipe.release())) : -1;
-  return out;
-}
+constexpr auto run = test_support::run_bhadyn;  // stdout of `bhadyn ARGS`
 
 TEST(StaticsCli, RotaryExampleAt150KlbfConvergesAndKeepsAxialEquilibrium) {
   ::setenv("BHADYN_TOOL_LIBRARY", kLibrary.c_str(), 1);
