@@ -13,6 +13,7 @@
 #include "bhadyn/pro/statics.hpp"
 #include "bhadyn/scene/export.hpp"
 #include "bhadyn/scene/scene.hpp"
+#include "erd_4000m_case.hpp"
 
 using namespace bhadyn;
 
@@ -35,15 +36,8 @@ struct Clock {
 }  // namespace
 
 int main() {
-  model::Study study = io::load_study(std::filesystem::path(BHADYN_SOURCE_DIR) / "examples" /
-                                      "horizontal-erd-8.5in.json");
-  study.operating.bit_depth = 4000.0;  // [m]
-  // The case's string is laid out for 17000 ft: keep its top drill pipe (with tool joints),
-  // extended to surface from the BHA, as tests/pro/long_string_validation.cpp does.
-  study.drill_string.sections = {study.drill_string.sections.back()};
-  study.drill_string.extend_to_surface = true;
-  pro::StaticsOptions o = pro::StaticsOptions::from_study(study);
-  o.model_length = -1.0;
+  const model::Study study = bench::erd_4000m_study();
+  const pro::StaticsOptions o = bench::whole_string_statics(study);
   Clock clock;
   const pro::StaticsResult r = pro::analyse_statics(study, o);
   clock.report("statics (not part of the target)");

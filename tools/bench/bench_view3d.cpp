@@ -12,6 +12,7 @@
 #include "bhadyn/pro/statics.hpp"
 #include "bhadyn/render/headless.hpp"
 #include "bhadyn/render/scene_view.hpp"
+#include "erd_4000m_case.hpp"
 
 using namespace bhadyn;
 
@@ -24,13 +25,8 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 }  // namespace
 
 int main() {
-  model::Study study = io::load_study(std::filesystem::path(BHADYN_SOURCE_DIR) / "examples" /
-                                      "horizontal-erd-8.5in.json");
-  study.operating.bit_depth = 4000.0;  // [m]
-  study.drill_string.sections = {study.drill_string.sections.back()};
-  study.drill_string.extend_to_surface = true;
-  pro::StaticsOptions o = pro::StaticsOptions::from_study(study);
-  o.model_length = -1.0;
+  const model::Study study = bench::erd_4000m_study();
+  const pro::StaticsOptions o = bench::whole_string_statics(study);
   auto statics = std::make_shared<pro::StaticsResult>(pro::analyse_statics(study, o));
   if (!statics->report.ok()) {
     std::printf("statics failed: %s\n", statics->report.message.c_str());
