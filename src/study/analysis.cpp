@@ -92,6 +92,9 @@ std::vector<Analysis> make_registry() {
                        &pro::ForcedMapOptions::from_study, &analyse_forced_map_at_once);
   map.run = run_forced_map;
   v.push_back(std::move(map));
+  v.push_back(entry("torque-drag", "Torque and drag",
+                    "Hook load and surface torque rotating on and off bottom, pick-up, slack-off",
+                    &pro::TorqueDragOptions::from_study, &pro::analyse_torque_drag));
   return v;
 }
 

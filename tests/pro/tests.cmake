@@ -39,3 +39,16 @@ add_executable(bench_pro_statics EXCLUDE_FROM_ALL ${PROJECT_SOURCE_DIR}/tools/be
 target_link_libraries(bench_pro_statics PRIVATE bhadyn::pro)
 set_target_properties(bench_pro_statics PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 bhadyn_warnings(bench_pro_statics)
+
+# `bhadyn torque-drag` on the rotary example (vertical hole, string to surface): regression pins of
+# the four hook loads at 0.1 %; the torque-and-drag physics is validated in
+# tests/pro/torque_drag_validation.cpp (docs/validation.md R6.3).
+bhadyn_cli_test(cli.torque_drag.json 0 ARGS torque-drag ${_pro_example} --json - --threads 2 ENV ${_pro_env}
+                JSON status = ok model_top_md_m 0 0
+                     operations.0.operation = rotating_on_bottom operations.0.hook_load_n 868600 870400
+                     operations.1.operation = rotating_off_bottom operations.1.hook_load_n 1001900 1004000
+                     operations.2.operation = pick_up operations.2.hook_load_n 1006900 1008900
+                     operations.3.operation = slack_off operations.3.hook_load_n 997000 999100)
+# --model-top: the loads at the top of the 82 m statics model instead of surface (fast).
+bhadyn_cli_test(cli.torque_drag.model_top 0 ARGS torque-drag ${_pro_example} --model-top ENV ${_pro_env}
+                STDOUT "torque and drag: ok, loads at the model top, MD 7376.3 ft, bit at MD 8500 ft.Rotating weight 83.16 klbf; pick-up 83.47 klbf \\(drag 0.3059 klbf\\); slack-off 82.86 klbf.*pick-up +0 +83.5")

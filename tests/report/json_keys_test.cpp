@@ -30,9 +30,9 @@ const std::vector<std::string> kUnitSuffixes = {
 
 // Dimensionless numbers: counts, indices, ratios and shares, residuals, normalised mode shapes.
 const std::set<std::string> kDimensionless = {
-    "axial_share", "bit_multiple", "component_index", "contacts", "dof_count", "elements",
-    "factorizations", "factorizations_per_step", "free_dofs", "friction_factor", "index",
-    "last_residual", "lateral_share", "linearity_ratio", "max_amplitude_over_clearance",
+    "axial_share", "bit_multiple", "component_index", "contact_nodes", "contacts", "dof_count",
+    "elements", "factorizations", "factorizations_per_step", "free_dofs", "friction_factor",
+    "index", "last_residual", "lateral_share", "linearity_ratio", "max_amplitude_over_clearance",
     "max_dynamic_over_static_contact_force", "max_linearity_ratio", "mode", "mode_count",
     "multiple", "newton_iterations", "newton_iterations_per_step", "number", "pair_of", "ratio",
     "real_time_factor", "rejected_steps", "residual", "samples", "station_count", "steps",
@@ -112,6 +112,7 @@ TEST(JsonKeys, EveryCommandsJsonParsesAndFollowsTheConvention) {
       {"buckling", motor + " --fe"},
       {"snaking", motor},
       {"statics", motor},
+      {"torque-drag", motor + " --model-top"},
       {"modal", motor},
       {"forced", motor + " --rpm 60:60:1"},
       {"forced-map", motor + " --rpm 60:60:1 --wob 40:40:1"},

@@ -124,6 +124,15 @@ std::vector<double> forced_map_numbers(const pro::ForcedMap& m) {
   return v;
 }
 
+std::vector<double> torque_drag_numbers(const pro::TorqueDragResult& r) {
+  std::vector<double> v{r.model_top_md};
+  for (const pro::TorqueDragOperation& o : r.operations) {
+    v.push_back(o.hook_load);
+    v.push_back(o.surface_torque);
+  }
+  return v;
+}
+
 template <typename R, typename O>
 std::pair<Numbers, Direct> pair(std::vector<double> (*numbers)(const R&),
                                 std::function<R(const model::Study&, const O&)> direct,
@@ -167,6 +176,9 @@ TEST(StudyRegistry, EveryAnalysisGivesTheNumbersOfTheDirectCall) {
                            return pro::analyse_forced_map(st, o);
                          },
                          &pro::ForcedMapOptions::from_study)},
+      {"torque-drag", pair<pro::TorqueDragResult, pro::TorqueDragOptions>(
+                          torque_drag_numbers, pro::analyse_torque_drag,
+                          &pro::TorqueDragOptions::from_study)},
   };
   ASSERT_FALSE(analyses().empty());
   for (const Analysis& a : analyses()) {

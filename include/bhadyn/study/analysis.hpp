@@ -24,6 +24,7 @@
 //   modal            pro::ModalOptions            pro::ModalResult (holds its static state)
 //   forced           pro::ForcedOptions           pro::ForcedResult
 //   forced-map       pro::ForcedMapOptions        pro::ForcedMap
+//   torque-drag      pro::TorqueDragOptions       pro::TorqueDragResult (four statics to surface)
 
 #include <cstddef>
 #include <functional>
@@ -45,6 +46,7 @@
 #include "bhadyn/pro/forced_response.hpp"
 #include "bhadyn/pro/modal.hpp"
 #include "bhadyn/pro/statics.hpp"
+#include "bhadyn/pro/torque_drag.hpp"
 #include "bhadyn/study/progress.hpp"
 
 namespace bhadyn::study {
@@ -52,12 +54,13 @@ namespace bhadyn::study {
 using Options =
     std::variant<basic::CriticalSpeedOptions, basic::LateralMapOptions, analytic::NatfreqOptions,
                  analytic::BucklingOptions, basic::BucklingOptions, analytic::SnakingOptions,
-                 pro::StaticsOptions, pro::ModalOptions, pro::ForcedOptions, pro::ForcedMapOptions>;
+                 pro::StaticsOptions, pro::ModalOptions, pro::ForcedOptions, pro::ForcedMapOptions,
+                 pro::TorqueDragOptions>;
 
 using Value = std::variant<std::monostate, basic::CriticalSpeedResult, basic::LateralMapResult,
                            analytic::NatfreqResult, analytic::BucklingResult, basic::BucklingResult,
                            analytic::SnakingResult, pro::StaticsResult, pro::ModalResult,
-                           pro::ForcedResult, pro::ForcedMap>;
+                           pro::ForcedResult, pro::ForcedMap, pro::TorqueDragResult>;
 
 struct Result {
   std::string analysis;    // registry name, "critical-speeds"
