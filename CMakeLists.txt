@@ -36,6 +36,13 @@ bhadyn_add_layer(basic DEPS analytic fem)
 bhadyn_add_layer(pro DEPS basic fem bhadyn::lapacke)
 bhadyn_add_layer(td DEPS pro fem)
 bhadyn_add_layer(study DEPS io analytic basic pro td)
+# MPI only inside study/distributed.cpp (PRIVATE, like OpenMP in model); consumers get libmpi at
+# link time.
+if(BHADYN_MPI)
+  target_link_libraries(bhadyn_study PRIVATE MPI::MPI_C)
+  target_compile_definitions(bhadyn_study PRIVATE BHADYN_HAVE_MPI=1 OMPI_SKIP_MPICXX=1
+                                                  MPICH_SKIP_MPICXX=1)
+endif()
 bhadyn_add_layer(report DEPS io analytic basic pro td nlohmann_json::nlohmann_json)
 # The BHA in the hole as a triangle-mesh scene, exported through assimp (glb, obj, stl, ply).
 bhadyn_add_layer(scene DEPS pro assimp::assimp)

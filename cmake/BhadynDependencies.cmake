@@ -72,3 +72,19 @@ add_library(bhadyn::openmp INTERFACE IMPORTED)
 if(OpenMP_CXX_FOUND)
   target_link_libraries(bhadyn::openmp INTERFACE OpenMP::OpenMP_CXX)
 endif()
+
+# Across machines (study/distributed.hpp): MPI, OpenMPI from Debian (libopenmpi-dev, openmpi-bin),
+# the engine behind `mpirun -np N bhadyn sweep ...`. On by default when MPI is found; only
+# src/study/distributed.cpp includes mpi.h (PRIVATE to the study layer). The C API only: the
+# deprecated C++ bindings stay out (OMPI_SKIP_MPICXX).
+find_package(MPI COMPONENTS C)
+if(MPI_C_FOUND)
+  set(bhadyn_mpi_default ON)
+else()
+  set(bhadyn_mpi_default OFF)
+endif()
+option(BHADYN_MPI "Distributed design sweeps over MPI (mpirun -np N bhadyn sweep)"
+       ${bhadyn_mpi_default})
+if(BHADYN_MPI AND NOT MPI_C_FOUND)
+  message(FATAL_ERROR "BHADYN_MPI=ON but no MPI was found (Debian: libopenmpi-dev openmpi-bin)")
+endif()

@@ -7,7 +7,9 @@
 # Environment: BHADYN_JOBS (build and ctest parallelism, default nproc), BHADYN_ASAN_DIR (default
 # build-asan), BHADYN_SANITIZE_GUI=OFF to leave the render and gui layers out (they build and run
 # under ASan, which is what CI does; Mesa's own exit-time leaks are suppressed in tools/lsan.supp,
-# and the Xvfb window tests keep Mesa's DRI driver mapped: tests/gui/tests.cmake, S4).
+# and the Xvfb window tests keep Mesa's DRI driver mapped: tests/gui/tests.cmake, S4). MPI is off
+# here (BHADYN_MPI=OFF): OpenMPI's own start-up allocations are never freed and LeakSanitizer
+# would fail every mpirun test; the single-process sweep, which the MPI path reuses, is covered.
 # Run by .ci/run as its second stage: about 14 min of build and 13 min of tests on 2 cores.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -21,7 +23,7 @@ if command -v ccache >/dev/null; then launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=cc
 # build is most of this stage's time (docs/reliability.md, "CI").
 cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DBHADYN_WERROR=ON \
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" -DBHADYN_SANITIZE=ON \
-  -DBHADYN_BUILD_GUI="${BHADYN_SANITIZE_GUI:-ON}" "${launcher[@]}" >/dev/null
+  -DBHADYN_BUILD_GUI="${BHADYN_SANITIZE_GUI:-ON}" -DBHADYN_MPI=OFF "${launcher[@]}" >/dev/null
 cmake --build "$dir" --parallel "$jobs"
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1:check_initialization_order=1:strict_init_order=1"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"

@@ -17,6 +17,8 @@ packages=(
   libhdf5-dev
   # WITSML import (XML)
   libpugixml-dev
+  # design sweeps across machines (mpirun -np N bhadyn sweep): OpenMPI
+  libopenmpi-dev openmpi-bin
   # rendering and GUI: OSMesa, OpenGL (+ Mesa's software DRI driver for the Xvfb window tests),
   # GLFW, Dear ImGui (+ stb for PNG), assimp, fonts
   libosmesa6-dev libgl-dev libgl1-mesa-dri libglfw3-dev libimgui-dev libstb-dev libassimp-dev

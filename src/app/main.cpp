@@ -7,6 +7,7 @@
 
 #include "bhadyn/io/atomic_file.hpp"
 #include "bhadyn/model/error.hpp"
+#include "bhadyn/study/distributed.hpp"
 #include "commands.hpp"
 
 namespace {
@@ -15,13 +16,14 @@ namespace {
 constexpr const char* kExitCodeTable =
     "Exit codes:\n"
     "  0    finished (read the verdict: a result may be 'outside the model's validity')\n"
-    "  1    an output could not be written (disk full, no permission, --csv onto a file), or an\n"
-    "       internal error\n"
+    "  1    an output could not be written (disk full, no permission, --csv onto a file), an\n"
+    "       MPI rank was lost during a sweep, or an internal error\n"
     "  2    bad input or usage: the case file (FILE: FIELD: what was expected), an option value,\n"
     "       an unknown command or option\n"
     "  3    numerical failure: the solver did not converge (status, last residual, hint; no\n"
     "       result numbers)\n"
-    "  130  interrupted by Ctrl-C (simulate), outputs valid up to the last step\n";
+    "  130  interrupted by Ctrl-C (simulate, sweep), outputs valid up to the last step / the\n"
+    "       finished variants\n";
 
 std::size_t edit_distance(std::string_view a, std::string_view b) {
   std::vector<std::size_t> row(b.size() + 1);
@@ -69,7 +71,9 @@ int main(int argc, char** argv) {
       "statics, "
       "modal, forced response)",
       "bhadyn"};
-  app.set_version_flag("--version", "bhadyn 0.1.0");
+  app.set_version_flag("--version", std::string("bhadyn 0.1.0 (") +
+                                        (study::mpi_built_in() ? "MPI built in" : "without MPI") +
+                                        ")");
   app.require_subcommand(1);
   app.fallthrough(false);
   app.footer(kExitCodeTable);

@@ -104,6 +104,9 @@ nlohmann::json sweep_json(const model::DesignSweep& sweep) {
   j["analyses"] = sweep.analyses;
   j["rank_by"] = sweep.rank_by;
   j["threads"] = sweep.threads;
+  j["ranks"] = sweep.ranks;
+  j["cancelled"] = sweep.cancelled;
+  j["lost_ranks"] = sweep.lost_ranks;
   j["seconds"] = sweep.seconds;
   j["failed"] = sweep.failed();
   j["sections"] = sweep.section_names;
@@ -129,10 +132,14 @@ std::string sweep_text(const model::DesignSweep& sweep, units::UnitSystem system
   os << "\n"
      << sweep.outcomes.size() << " variants, " << sweep.ranking.size() << " ranked by "
      << sweep.rank_by << ", " << failed << " failed; " << format_number(sweep.seconds, 3)
-     << " s on " << sweep.threads << " thread" << (sweep.threads == 1 ? "" : "s") << "\n";
+     << " s on " << sweep.threads << " thread" << (sweep.threads == 1 ? "" : "s");
+  if (sweep.ranks > 1) os << " on each of " << sweep.ranks << " MPI ranks";
+  os << "\n";
   for (const model::DesignOutcome& o : sweep.outcomes) {
     if (o.status == model::DesignStatus::kOk) continue;
-    os << "  " << o.variant << ": " << model::design_status_name(o.status) << ": "
+    os << "  " << o.variant;
+    if (sweep.ranks > 1) os << " (rank " << o.mpi_rank << ")";
+    os << ": " << model::design_status_name(o.status) << ": "
        << (o.field.empty() ? "" : o.field + ": ") << o.message << "\n";
   }
   return os.str();

@@ -233,10 +233,7 @@ void rank_sweep(model::DesignSweep& sweep, const std::string& criterion) {
   }
 }
 
-model::DesignSweep run_sweep(const model::DesignStudy& design, const SweepOptions& options,
-                             Progress& progress, const SweepProgress& on_variant) {
-  options.validate(design);
-  const auto t0 = std::chrono::steady_clock::now();
+model::DesignSweep empty_sweep(const model::DesignStudy& design, const SweepOptions& options) {
   model::DesignSweep sweep;
   sweep.name = design.name;
   for (const std::string& a : sweep_analyses()) {
@@ -244,22 +241,56 @@ model::DesignSweep run_sweep(const model::DesignStudy& design, const SweepOption
   }
   for (const model::DesignSection& s : design.sections)
     sweep.section_names.push_back(s.name);
-  const int total = static_cast<int>(design.variants.size());
   sweep.outcomes.resize(design.variants.size());
-  sweep.threads = std::min(model::thread_count(options.threads), std::max(total, 1));
+  return sweep;
+}
+
+std::vector<model::DesignOutcome> run_variants(const model::DesignStudy& design,
+                                               const std::vector<int>& indices,
+                                               const SweepOptions& options,
+                                               const Progress& progress,
+                                               const SweepProgress& on_variant) {
+  const int count = static_cast<int>(indices.size());
+  std::vector<model::DesignOutcome> outcomes(indices.size());
   std::mutex mutex;
   int done = 0;
-  progress.set(0.0, "sweep: " + std::to_string(total) + " variants");
-  model::parallel_for(total, options.threads, [&](int i) {
-    model::DesignOutcome o = run_variant(design, i, options, progress);
+  model::parallel_for(count, options.threads, [&](int k) {
+    model::DesignOutcome o = run_variant(design, indices[k], options, progress);
     std::lock_guard lock(mutex);
-    sweep.outcomes[i] = std::move(o);
+    outcomes[k] = std::move(o);
     ++done;
-    progress.set(static_cast<double>(done) / total,
-                 "variant " + std::to_string(done) + " of " + std::to_string(total));
-    if (on_variant) on_variant(sweep.outcomes[i], i, done, total);
+    if (on_variant) on_variant(outcomes[k], indices[k], done, count);
   });
+  return outcomes;
+}
+
+void finish_sweep(model::DesignSweep& sweep, const SweepOptions& options) {
+  sweep.cancelled = false;
+  for (const model::DesignOutcome& o : sweep.outcomes)
+    sweep.cancelled = sweep.cancelled || o.status == model::DesignStatus::kCancelled;
   rank_sweep(sweep, automatic_criterion(options));
+}
+
+model::DesignSweep run_sweep(const model::DesignStudy& design, const SweepOptions& options,
+                             Progress& progress, const SweepProgress& on_variant) {
+  options.validate(design);
+  const auto t0 = std::chrono::steady_clock::now();
+  model::DesignSweep sweep = empty_sweep(design, options);
+  const int total = static_cast<int>(design.variants.size());
+  sweep.threads = std::min(model::thread_count(options.threads), std::max(total, 1));
+  std::vector<int> all(design.variants.size());
+  for (int i = 0; i < total; ++i)
+    all[i] = i;
+  progress.set(0.0, "sweep: " + std::to_string(total) + " variants");
+  std::vector<model::DesignOutcome> outcomes = run_variants(
+      design, all, options, progress, [&](const model::DesignOutcome& o, int index, int done, int) {
+        progress.set(static_cast<double>(done) / total,
+                     "variant " + std::to_string(done) + " of " + std::to_string(total));
+        if (on_variant) on_variant(o, index, done, total);
+      });
+  for (int i = 0; i < total; ++i)
+    sweep.outcomes[i] = std::move(outcomes[i]);
+  finish_sweep(sweep, options);
   sweep.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return sweep;
 }

@@ -14,6 +14,7 @@
 #include "bhadyn/model/threads.hpp"
 #include "bhadyn/pro/forced_map.hpp"
 #include "bhadyn/study/analysis.hpp"
+#include "bhadyn/study/distributed.hpp"
 #include "bhadyn/study/sweep.hpp"
 
 namespace bhadyn::study {
@@ -202,6 +203,90 @@ TEST(Sweep, ACancelLeavesTheVariantsNotStartedCancelled) {
         << out.variant;
   }
   EXPECT_TRUE(s.ranking.empty());
+}
+
+// Ctrl-C in `bhadyn sweep` (issue 17): the cancel pressed after two variants (one thread, so
+// the order is the study's) leaves those two with their figures, ranked, the rest cancelled, and
+// the sweep says it was cancelled.
+TEST(Sweep, ACancelAfterTwoVariantsKeepsTheFinishedOnes) {
+  SweepOptions o;
+  o.threads = 1;
+  Progress p;
+  const model::DesignSweep s =
+      run_sweep(motor_study(), o, p, [&](const DesignOutcome&, int, int done, int) {
+        if (done == 2) p.cancel();
+      });
+  ASSERT_EQ(s.outcomes.size(), 5u);
+  EXPECT_TRUE(s.cancelled);
+  EXPECT_EQ(s.outcomes[0].status, DesignStatus::kOk);
+  EXPECT_TRUE(std::isfinite(s.outcomes[0].critical_speed_margin));
+  EXPECT_EQ(s.outcomes[1].status, DesignStatus::kBadInput);  // the bad one, checked first
+  for (int i : {2, 3, 4}) {
+    EXPECT_EQ(s.outcomes[i].status, DesignStatus::kCancelled) << s.outcomes[i].variant;
+    EXPECT_TRUE(std::isnan(s.outcomes[i].critical_speed_margin));
+  }
+  ASSERT_EQ(s.ranking.size(), 1u);
+  EXPECT_EQ(s.ranking[0], 0);
+}
+
+// A cancel pressed while a variant runs: its analyses not yet started are not run.
+TEST(Sweep, AVariantStopsAtItsNextAnalysisOnCancel) {
+  SweepOptions o;
+  o.analyses = {"critical-speeds", "statics"};
+  Progress p;
+  p.cancel();
+  const DesignOutcome out = run_variant(motor_study(), 0, o, p);
+  EXPECT_EQ(out.status, DesignStatus::kCancelled);
+  EXPECT_TRUE(std::isnan(out.critical_speed_margin));
+  EXPECT_TRUE(std::isnan(out.max_side_force));
+}
+
+// The bytes an MPI rank sends to rank 0 (study/distributed.hpp) give the outcome back exactly:
+// every double by its bits (NaN, -0, the last ulp), the strings and the rank.
+TEST(Distributed, AnEncodedOutcomeDecodesBitForBit) {
+  SweepOptions o;
+  o.analyses = {"critical-speeds", "statics"};
+  Progress p;
+  DesignOutcome a = run_variant(motor_study(), 2, o, p);
+  ASSERT_EQ(a.status, DesignStatus::kOk) << a.message;
+  a.mpi_rank = 3;
+  a.peak_dynamic_moment = -0.0;
+  a.section_peak_moment = {std::nextafter(1.0, 2.0), std::nan("")};
+  const DesignOutcome b = decode_outcome(encode_outcome(a));
+  EXPECT_EQ(b.variant, a.variant);
+  EXPECT_EQ(b.status, a.status);
+  EXPECT_EQ(b.message, a.message);
+  EXPECT_EQ(b.nearest_critical_label, a.nearest_critical_label);
+  EXPECT_EQ(b.mpi_rank, 3);
+  const auto same_bits = [](double x, double y) { return std::memcmp(&x, &y, sizeof x) == 0; };
+  for (auto field :
+       {&DesignOutcome::operating_rpm, &DesignOutcome::nearest_critical_speed,
+        &DesignOutcome::critical_speed_margin, &DesignOutcome::peak_dynamic_moment,
+        &DesignOutcome::peak_moment_speed, &DesignOutcome::max_side_force,
+        &DesignOutcome::bit_side_force, &DesignOutcome::bit_tilt, &DesignOutcome::seconds}) {
+    EXPECT_TRUE(same_bits(a.*field, b.*field));
+  }
+  ASSERT_EQ(b.section_peak_moment.size(), 2u);
+  EXPECT_TRUE(same_bits(b.section_peak_moment[0], a.section_peak_moment[0]));
+  EXPECT_TRUE(std::isnan(b.section_peak_moment[1]));
+  // Truncated bytes are refused, not read past their end.
+  const std::string bytes = encode_outcome(a);
+  EXPECT_THROW(decode_outcome(bytes.substr(0, bytes.size() - 1)), std::runtime_error);
+}
+
+// Without mpirun's environment the sweep runs locally: one rank, rank 0, MPI not initialised.
+TEST(Distributed, WithoutMpirunTheSweepIsLocal) {
+  if (launched_by_mpi()) GTEST_SKIP() << "run under an MPI launcher";
+  const MpiJob job;
+  EXPECT_FALSE(job.active());
+  EXPECT_EQ(job.ranks(), 1);
+  EXPECT_TRUE(job.root());
+  SweepOptions o;
+  Progress p;
+  const model::DesignSweep s = run_sweep_distributed(job, motor_study(), o, p);
+  EXPECT_EQ(s.ranks, 1);
+  EXPECT_EQ(s.outcomes.size(), 5u);
+  EXPECT_EQ(s.failed(), 1);
 }
 
 TEST(Sweep, BadOptionsNameTheOption) {

@@ -38,3 +38,36 @@ bhadyn_cli_test(sweep_output_files 2
         ${CMAKE_CURRENT_BINARY_DIR}/sweep_out/sweep.json "\"ranking\""
         ${CMAKE_CURRENT_BINARY_DIR}/sweep_out/sweep.h5 "HDF"
   ENV ${bhadyn_lib_env})
+
+# Under MPI (BHADYN_MPI, study/distributed.hpp): mpirun as root needs the two OMPI_ALLOW_* (CI).
+if(BHADYN_MPI)
+  set(bhadyn_mpi_env "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+  # The 48-variant critical-speed study of tools/bench on 1 process and on 2 ranks: identical
+  # tables and JSON (mpi_sweep.cmake names the timing fields it leaves out).
+  add_test(NAME sweep_mpi_two_ranks_identical_to_one_process
+           COMMAND ${CMAKE_COMMAND} -DBHADYN=$<TARGET_FILE:bhadyn> -DMPIEXEC=${MPIEXEC_EXECUTABLE}
+                   -DRANKS=2 -DSTUDY=${PROJECT_SOURCE_DIR}/tools/bench/sweep-48-variants.json
+                   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/sweep_mpi
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/study/mpi_sweep.cmake)
+  # The shipped stabilizer study (25 variants) through critical speeds and statics on 2 ranks.
+  add_test(NAME sweep_mpi_statics_identical_to_one_process
+           COMMAND ${CMAKE_COMMAND} -DBHADYN=$<TARGET_FILE:bhadyn> -DMPIEXEC=${MPIEXEC_EXECUTABLE}
+                   -DRANKS=2 -DSTUDY=${PROJECT_SOURCE_DIR}/examples/motor-6.75in-stabilizer-study.json
+                   -DANALYSES=critical-speeds,statics -DOUT=${CMAKE_CURRENT_BINARY_DIR}/sweep_mpi_st
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/study/mpi_sweep.cmake)
+  set_tests_properties(sweep_mpi_two_ranks_identical_to_one_process
+                       sweep_mpi_statics_identical_to_one_process
+                       PROPERTIES LABELS "cli;mpi" ENVIRONMENT "${bhadyn_lib_env}")
+  # A bad variant under MPI: variant 2 of 4 runs on rank 2 of 3 and is reported with its name,
+  # its rank and the field; the others run; rank 0 prints it and exits 2.
+  bhadyn_cli_test(sweep_mpi_bad_variant_reported_with_its_rank 2
+    EXE ${MPIEXEC_EXECUTABLE}
+    ARGS --oversubscribe -np 3 $<TARGET_FILE:bhadyn> sweep
+         ${bhadyn_cli_data}/study/bad-variant-study.json --json -
+    JSON failed = 1 variants.2.status = bad_input variants.2.field = bha[1].blades[0].od
+         variants.1.status = ok variants.3.status = ok
+    STDERR "sleeve over gauge \\(rank 2\\): bad_input: bha\\[1\\]\\.blades\\[0\\]\\.od"
+    LABELS "cli;mpi" ENV ${bhadyn_lib_env})
+  set_property(TEST sweep_mpi_bad_variant_reported_with_its_rank APPEND PROPERTY ENVIRONMENT
+               ${bhadyn_mpi_env})
+endif()

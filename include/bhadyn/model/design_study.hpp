@@ -111,6 +111,7 @@ struct DesignOutcome {
   double bit_tilt = 0.0;                    // [rad] (statics)
   double seconds = 0.0;                     // [s] wall time of the variant's analyses
   int rank = 0;                             // 1 = best by the sweep's criterion; 0 = not ranked
+  int mpi_rank = 0;  // the MPI process that ran it (0 in a single process; study/distributed.hpp)
 };
 
 struct DesignSweep {
@@ -120,9 +121,14 @@ struct DesignSweep {
   std::string rank_by;                     // the criterion of DesignOutcome::rank
   std::vector<DesignOutcome> outcomes;     // one per variant, in the study's order
   std::vector<int> ranking;                // indices into outcomes, best first (ranked only)
-  int threads = 1;                         // threads used
-  double seconds = 0.0;                    // [s] wall time of the sweep
-  int failed() const;                      // outcomes that are not kOk
+  int threads = 1;                         // threads used (per process)
+  int ranks = 1;                           // MPI processes (1: a single process)
+  bool cancelled = false;                  // cancel pressed: some outcomes are kCancelled
+  // MPI processes that ended before delivering all their variants (those are kFailed, "lost");
+  // empty in a single process.
+  std::vector<int> lost_ranks;
+  double seconds = 0.0;  // [s] wall time of the sweep
+  int failed() const;    // outcomes that are not kOk
 };
 
 // The [from, to] distances from the bit [m] of a section in a study (its components' extent).

@@ -18,8 +18,9 @@ Table sweep_table(const model::DesignSweep& sweep);
 // The table's rows in ranking order (ranked variants only).
 Table sweep_ranking_table(const model::DesignSweep& sweep);
 
-// {"study", "analyses", "rank_by", "threads", "seconds", "failed", "sections", "ranking"
-// (variant names, best first), "variants" (the table's rows, SI keys, with field and message)}.
+// {"study", "analyses", "rank_by", "threads" (per process), "ranks" (MPI processes),
+// "cancelled", "lost_ranks", "seconds", "failed", "sections", "ranking" (variant names, best
+// first), "variants" (the table's rows, SI keys, with field and message)}.
 nlohmann::json sweep_json(const model::DesignSweep& sweep);
 
 // The ranking as text, then the variants that failed with their field and message.

@@ -45,9 +45,25 @@ using SweepProgress =
     std::function<void(const model::DesignOutcome& outcome, int index, int done, int total)>;
 
 // Runs every variant. Progress: fraction = variants done / total; a cancel leaves the variants
-// not yet started as kCancelled. Throws InputError for bad options only.
+// not yet started, and those whose next analysis had not started, as kCancelled (the running
+// analyses finish: none of the three checks cancel inside) and sets DesignSweep::cancelled; the
+// finished ones keep their figures and are ranked. Throws InputError for bad options only.
 model::DesignSweep run_sweep(const model::DesignStudy& design, const SweepOptions& options,
                              Progress& progress, const SweepProgress& on_variant = {});
+
+// The pieces of run_sweep, for a sweep spread over several processes (study/distributed.hpp):
+// the sweep without outcomes (name, analyses, sections, one empty outcome per variant) ...
+model::DesignSweep empty_sweep(const model::DesignStudy& design, const SweepOptions& options);
+// ... the variants `indices` on options.threads threads (outcomes in the order of `indices`;
+// on_variant gets the study's index and done / total of these indices) ...
+std::vector<model::DesignOutcome> run_variants(const model::DesignStudy& design,
+                                               const std::vector<int>& indices,
+                                               const SweepOptions& options,
+                                               const Progress& progress,
+                                               const SweepProgress& on_variant = {});
+// ... and the ranking by the options' criterion and DesignSweep::cancelled, once every outcome
+// is in.
+void finish_sweep(model::DesignSweep& sweep, const SweepOptions& options);
 
 // One variant (what run_sweep runs on each thread).
 model::DesignOutcome run_variant(const model::DesignStudy& design, int index,
