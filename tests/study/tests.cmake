@@ -71,3 +71,16 @@ if(BHADYN_MPI)
   set_property(TEST sweep_mpi_bad_variant_reported_with_its_rank APPEND PROPERTY ENVIRONMENT
                ${bhadyn_mpi_env})
 endif()
+
+# Ctrl-C during a sweep (SIGINT after 3 s, from coreutils' timeout, which passes the exit code on
+# with --preserve-status): the running forced response finishes, the rest is cancelled, the
+# outputs are written with "cancelled": true and the exit code is 130.
+bhadyn_cli_test(sweep_ctrl_c_writes_the_finished_variants 130
+  EXE timeout
+  ARGS --preserve-status -s INT 3 $<TARGET_FILE:bhadyn> sweep
+       ${PROJECT_SOURCE_DIR}/examples/motor-6.75in-stabilizer-study.json
+       --analyses critical-speeds,forced --threads 1 -o ${CMAKE_CURRENT_BINARY_DIR}/sweep_ctrl_c
+  STDERR "interrupted: the finished variants are written"
+  FILES ${CMAKE_CURRENT_BINARY_DIR}/sweep_ctrl_c/sweep.json "\"cancelled\": true"
+        ${CMAKE_CURRENT_BINARY_DIR}/sweep_ctrl_c/sweep.csv ",cancelled,"
+  ENV ${bhadyn_lib_env})
