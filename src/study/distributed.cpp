@@ -181,6 +181,8 @@ MpiJob::~MpiJob() {
 #endif
 }
 
+#ifdef BHADYN_HAVE_MPI
+
 namespace {
 
 // The outcomes of this rank's variants, handed from the thread that runs them to the thread that
@@ -230,8 +232,6 @@ std::vector<int> variants_of_rank(int total, int rank, int ranks) {
 void pause() {
   std::this_thread::sleep_for(std::chrono::milliseconds(2));
 }
-
-#ifdef BHADYN_HAVE_MPI
 
 constexpr int kTagOutcome = 1;  // int32 study index, then the encoded outcome
 constexpr int kTagDone = 2;     // no payload: the sender delivered all its variants
@@ -380,9 +380,9 @@ bool gather_at_root(const std::shared_ptr<Mailbox>& box, Gather& gather,
   }
 }
 
-#endif  // BHADYN_HAVE_MPI
-
 }  // namespace
+
+#endif  // BHADYN_HAVE_MPI
 
 model::DesignSweep run_sweep_distributed(const MpiJob& job, const model::DesignStudy& design,
                                          const SweepOptions& options, Progress& progress,

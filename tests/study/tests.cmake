@@ -70,6 +70,14 @@ if(BHADYN_MPI)
     LABELS "cli;mpi" ENV ${bhadyn_lib_env})
   set_property(TEST sweep_mpi_bad_variant_reported_with_its_rank APPEND PROPERTY ENVIRONMENT
                ${bhadyn_mpi_env})
+  # Rank 1 killed (SIGKILL) after its first variant: rank 0 names it, writes what it received with
+  # the lost variants marked, and the job ends non-zero (mpi_rank_lost.sh).
+  add_test(NAME sweep_mpi_lost_rank_is_reported
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/study/mpi_rank_lost.sh ${MPIEXEC_EXECUTABLE}
+                   $<TARGET_FILE:bhadyn> ${PROJECT_SOURCE_DIR}/examples/motor-6.75in-stabilizer-study.json
+                   ${CMAKE_CURRENT_BINARY_DIR}/sweep_mpi_lost)
+  set_tests_properties(sweep_mpi_lost_rank_is_reported PROPERTIES LABELS "cli;mpi"
+                       ENVIRONMENT "${bhadyn_lib_env}")
 endif()
 
 # Ctrl-C during a sweep (SIGINT after 3 s, from coreutils' timeout, which passes the exit code on
