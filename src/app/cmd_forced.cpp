@@ -61,7 +61,8 @@ int run_forced(const ForcedCli& cli) {
   pro::ForcedOptions o = pro::ForcedOptions::from_study(study);
   apply(cli, o);
   o.keep_profiles = cli.profiles;
-  const study::Result result = study::run("forced", study, o);
+  const study::Result result = run_with_progress("forced", study, o, cli.common.json_path == "-");
+  if (result.cancelled) return interrupted("forced");
   const auto& r = result.get<pro::ForcedResult>();
   const units::UnitSystem system = display_units(cli.common, study);
   if (cli.common.json_path != "-") std::cout << report::forced_text(r, system);
@@ -151,7 +152,9 @@ int run_forced_map(const ForcedCli& cli) {
     o.motor_speed =
         io::parse_option_range(cli.motor_rpm, Dimension::kAngularVelocity, "rpm", "--motor-rpm");
   }
-  const study::Result result = study::run("forced-map", study, o);
+  const study::Result result =
+      run_with_progress("forced-map", study, o, cli.common.json_path == "-");
+  if (result.cancelled) return interrupted("forced-map");
   const auto& m = result.get<pro::ForcedMap>();
   const units::UnitSystem system = display_units(cli.common, study);
   if (cli.common.json_path != "-") std::cout << report::forced_map_text(m, system);

@@ -34,7 +34,8 @@ int run_torque_drag(const TorqueDragCli& cli) {
               << (o.statics.model_length < 0.0 ? "to surface" : "to the model top") << ") on "
               << model::thread_count(o.threads) << " thread(s)...\n";
   }
-  const study::Result result = study::run("torque-drag", study, o);
+  const study::Result result = run_with_progress("torque-drag", study, o, quiet);
+  if (result.cancelled) return interrupted("torque-drag");
   const auto& r = result.get<pro::TorqueDragResult>();
   const units::UnitSystem system = display_units(cli.common, study);
   if (!quiet) {

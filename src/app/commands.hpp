@@ -16,6 +16,7 @@
 
 #include "bhadyn/model/study.hpp"
 #include "bhadyn/model/units.hpp"
+#include "bhadyn/study/analysis.hpp"
 
 namespace bhadyn::app {
 
@@ -41,6 +42,18 @@ model::Study load_case(const CommonOptions& opts);
 
 // The display unit system: --units if given, else the study's.
 units::UnitSystem display_units(const CommonOptions& opts, const model::Study& study);
+
+// Runs the analysis `name` of the registry (study::run) on a worker thread with a progress line on
+// stderr (redrawn twice a second on a terminal once the run takes over a second, one line every
+// 10 s in a log; none when `quiet`) and Ctrl-C as its Cancel: a cancelled run returns a Result
+// with `cancelled` set (the command exits kExitInterrupted). Errors of the analysis (InputError)
+// are rethrown on the calling thread.
+study::Result run_with_progress(const std::string& name, const model::Study& study,
+                                const study::Options& options, bool quiet);
+
+// A run stopped by Ctrl-C before it had a result: says so on stderr, writes nothing, and returns
+// kExitInterrupted.
+int interrupted(const std::string& command);
 
 // Writes `text` to the --json target ("-" = stdout), atomically for files.
 void write_json_output(const CommonOptions& opts, const std::string& text);

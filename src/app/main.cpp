@@ -22,8 +22,8 @@ constexpr const char* kExitCodeTable =
     "       an unknown command or option\n"
     "  3    numerical failure: the solver did not converge (status, last residual, hint; no\n"
     "       result numbers)\n"
-    "  130  interrupted by Ctrl-C (simulate, sweep), outputs valid up to the last step / the\n"
-    "       finished variants\n";
+    "  130  interrupted by Ctrl-C: simulate and sweep keep their outputs up to the last step /\n"
+    "       the finished variants; forced, forced-map and torque-drag write nothing\n";
 
 std::size_t edit_distance(std::string_view a, std::string_view b) {
   std::vector<std::size_t> row(b.size() + 1);

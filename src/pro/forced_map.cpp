@@ -30,7 +30,8 @@ const model::MotorSpec* first_motor(const model::Study& study) {
 // One row of the map: the forced sweep at one WOB (its own static state) or one motor speed
 // (about the shared static state).
 ForcedMapRow solve_row(const model::Study& study, const ForcedMapOptions& options, double value,
-                       const std::optional<StaticsResult>& shared_statics, std::size_t columns) {
+                       const std::optional<StaticsResult>& shared_statics, std::size_t columns,
+                       const ForcedMapCancelCheck& check_cancel) {
   ForcedMapRow row;
   row.value = value;
   ForcedOptions fo = options.forced;
@@ -40,9 +41,11 @@ ForcedMapRow solve_row(const model::Study& study, const ForcedMapOptions& option
   } else {
     fo.motor_speed = row.value;
   }
+  ForcedProgress inner;
+  if (check_cancel) inner = [&check_cancel](double, const std::string&) { check_cancel(); };
   const ForcedResult res = options.axis == ForcedMapAxis::kWob
-                               ? analyse_forced(study, fo)
-                               : forced_about_state(*shared_statics, study, fo);
+                               ? analyse_forced(study, fo, inner)
+                               : forced_about_state(*shared_statics, study, fo, inner);
   row.status = res.report.status;
   row.message = res.report.message;
   row.upper_bound_cells = res.upper_bound_points;
@@ -141,7 +144,8 @@ Verdict ForcedMap::verdict() const {
 }
 
 ForcedMap analyse_forced_map(const model::Study& study, const ForcedMapOptions& options,
-                             const ForcedMapProgress& progress) {
+                             const ForcedMapProgress& progress,
+                             const ForcedMapCancelCheck& check_cancel) {
   options.validate();
   const auto t0 = std::chrono::steady_clock::now();
   ForcedMap map;
@@ -170,7 +174,8 @@ ForcedMap analyse_forced_map(const model::Study& study, const ForcedMapOptions& 
       std::lock_guard lock(mutex);
       progress(started++, count);
     }
-    map.rows[r] = solve_row(study, options, rows.at(r), shared_statics, map.string_speed.size());
+    map.rows[r] = solve_row(study, options, rows.at(r), shared_statics, map.string_speed.size(),
+                            check_cancel);
   });
   int failed = 0;
   for (const ForcedMapRow& row : map.rows) {

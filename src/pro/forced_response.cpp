@@ -200,8 +200,12 @@ class SweepSolvers {
 
 // The rpm sweep: per point every harmonic case solved and post-processed (forced_point.hpp), then
 // the sweep's linearity summary and status.
+// Shares of the progress bar: the static state (up to kModesStart), the modes, the sweep.
+constexpr double kModesStart = 0.25;
+constexpr double kSweepStart = 0.4;
+
 void sweep(ForcedResult& res, const ForcedLinearisation& lin, SweepSolvers solvers,
-           const ExcitationSources& sources) {
+           const ExcitationSources& sources, const ForcedProgress& progress) {
   const ForcedOptions& options = res.options;
   const auto t_sweep = Clock::now();
   const model::Range& range = options.rpm;
@@ -210,6 +214,10 @@ void sweep(ForcedResult& res, const ForcedLinearisation& lin, SweepSolvers solve
   int failed = 0;
   std::string first_failure;
   for (int j = 0; j < npts; ++j) {
+    if (progress) {
+      progress(kSweepStart + (1.0 - kSweepStart) * j / npts,
+               "rpm " + std::to_string(j + 1) + " of " + std::to_string(npts));
+    }
     ForcedPoint& pt = res.points[j];
     pt.string_speed = range.at(j);
     pt.motor_speed = drive_speed(sources, options);
@@ -342,7 +350,7 @@ StaticsResult forced_static_state(const model::Study& study, const ForcedOptions
 }
 
 ForcedResult forced_about_state(StaticsResult statics, const model::Study& study,
-                                const ForcedOptions& options) {
+                                const ForcedOptions& options, const ForcedProgress& progress) {
   options.validate();
   for (const fem::MeshComponent& mc : statics.model.mesh().components) {
     BHADYN_ASSERT(!mc.component.bend || mc.component.bend->angle == 0.0,
@@ -370,6 +378,7 @@ ForcedResult forced_about_state(StaticsResult statics, const model::Study& study
                         " stabilizer blade node(s) not in static contact held as lateral "
                         "supports (stabilizers_as_supports)");
   }
+  if (progress) progress(kModesStart, "modes about the static state");
   add_modes(res, study, options);
   const DampingMatrices damping = build_damping(model, ev.contacts, study.fluid, options);
   res.element_lateral_damping = damping.element_lateral_damping;
@@ -386,11 +395,12 @@ ForcedResult forced_about_state(StaticsResult statics, const model::Study& study
       res, lin,
       SweepSolvers(std::move(ev.tangent), model.mass(), damping,
                    support_basis(model.constraints(), supports), options.rotating_internal_damping),
-      sources);
+      sources, progress);
   return res;
 }
 
-ForcedResult analyse_forced(const model::Study& study, const ForcedOptions& options) {
+ForcedResult analyse_forced(const model::Study& study, const ForcedOptions& options,
+                            const ForcedProgress& progress) {
   options.validate();
   const auto t0 = Clock::now();
   if (forced_excitations(study, options).empty()) {
@@ -400,9 +410,10 @@ ForcedResult analyse_forced(const model::Study& study, const ForcedOptions& opti
     res.report.elapsed_seconds = seconds_since(t0);
     return res;
   }
+  if (progress) progress(0.0, "static state");
   StaticsResult statics = forced_static_state(study, options);
   const double ts = seconds_since(t0);
-  ForcedResult res = forced_about_state(std::move(statics), study, options);
+  ForcedResult res = forced_about_state(std::move(statics), study, options, progress);
   res.statics_seconds = ts;
   res.report.elapsed_seconds += ts;
   return res;

@@ -40,6 +40,24 @@ Analysis entry(std::string name, std::string title, std::string description,
   return a;
 }
 
+pro::ForcedResult analyse_forced_at_once(const model::Study& s, const pro::ForcedOptions& o) {
+  return pro::analyse_forced(s, o);
+}
+
+// The forced response reports each step (statics, modes, every rpm point) and leaves at the next
+// one on cancel.
+Result run_forced(const model::Study& s, const Options& o, Progress& p) {
+  Result r;
+  pro::ForcedResult f = pro::analyse_forced(s, std::get<pro::ForcedOptions>(o),
+                                            [&p](double fraction, const std::string& stage) {
+                                              p.throw_if_cancelled();
+                                              p.set(fraction, stage);
+                                            });
+  r.report = f.report;
+  r.value = std::move(f);
+  return r;
+}
+
 pro::ForcedMap analyse_forced_map_at_once(const model::Study& s, const pro::ForcedMapOptions& o) {
   return pro::analyse_forced_map(s, o);
 }
@@ -47,13 +65,15 @@ pro::ForcedMap analyse_forced_map_at_once(const model::Study& s, const pro::Forc
 // The forced map works row by row: progress per row, cancel between rows.
 Result run_forced_map(const model::Study& s, const Options& o, Progress& p) {
   Result r;
-  pro::ForcedMap m =
-      pro::analyse_forced_map(s, std::get<pro::ForcedMapOptions>(o), [&p](int row, int rows) {
+  pro::ForcedMap m = pro::analyse_forced_map(
+      s, std::get<pro::ForcedMapOptions>(o),
+      [&p](int row, int rows) {
         p.throw_if_cancelled();
         p.set(static_cast<double>(row) / rows, "row " + std::to_string(row + 1) + " of " +
                                                    std::to_string(rows) +
                                                    ": static state and rpm sweep");
-      });
+      },
+      [&p] { p.throw_if_cancelled(); });
   r.report = m.report;
   r.value = std::move(m);
   return r;
@@ -84,9 +104,11 @@ std::vector<Analysis> make_registry() {
   v.push_back(entry("modal", "Modal about the static state",
                     "Natural frequencies and mode shapes about the 3D static state",
                     &pro::ModalOptions::from_study, &pro::analyse_modal));
-  v.push_back(entry("forced", "Forced response",
-                    "Harmonic response about the static state over a string-rpm sweep",
-                    &pro::ForcedOptions::from_study, &pro::analyse_forced));
+  Analysis forced = entry("forced", "Forced response",
+                          "Harmonic response about the static state over a string-rpm sweep",
+                          &pro::ForcedOptions::from_study, &analyse_forced_at_once);
+  forced.run = run_forced;
+  v.push_back(std::move(forced));
   Analysis map = entry("forced-map", "Forced map",
                        "Max dynamic bending moment over string rpm x WOB (or x motor rpm)",
                        &pro::ForcedMapOptions::from_study, &analyse_forced_map_at_once);

@@ -168,17 +168,21 @@ TEST(StudyRegistry, EveryAnalysisGivesTheNumbersOfTheDirectCall) {
                       statics_numbers, pro::analyse_statics, &pro::StaticsOptions::from_study)},
       {"modal", pair<pro::ModalResult, pro::ModalOptions>(modal_numbers, pro::analyse_modal,
                                                           &pro::ModalOptions::from_study)},
-      {"forced", pair<pro::ForcedResult, pro::ForcedOptions>(forced_numbers, pro::analyse_forced,
-                                                             &pro::ForcedOptions::from_study)},
+      {"forced", pair<pro::ForcedResult, pro::ForcedOptions>(
+                     forced_numbers,
+                     [](const model::Study& st, const pro::ForcedOptions& o) {
+                       return pro::analyse_forced(st, o);
+                     },
+                     &pro::ForcedOptions::from_study)},
       {"forced-map", pair<pro::ForcedMap, pro::ForcedMapOptions>(
                          forced_map_numbers,
                          [](const model::Study& st, const pro::ForcedMapOptions& o) {
                            return pro::analyse_forced_map(st, o);
                          },
                          &pro::ForcedMapOptions::from_study)},
-      {"torque-drag", pair<pro::TorqueDragResult, pro::TorqueDragOptions>(
-                          torque_drag_numbers, pro::analyse_torque_drag,
-                          &pro::TorqueDragOptions::from_study)},
+      {"torque-drag",
+       pair<pro::TorqueDragResult, pro::TorqueDragOptions>(
+           torque_drag_numbers, pro::analyse_torque_drag, &pro::TorqueDragOptions::from_study)},
   };
   ASSERT_FALSE(analyses().empty());
   for (const Analysis& a : analyses()) {
@@ -229,6 +233,49 @@ TEST(StudyRegistry, CancelStopsTheForcedMapBetweenRows) {
   EXPECT_EQ(progress.stage().rfind("row 2 of 12", 0), 0u) << progress.stage();
   EXPECT_LT(progress.fraction(), 0.5);
   (void)t0;
+}
+
+TEST(StudyRegistry, CancelStopsTheForcedResponseAtTheNextRpmPoint) {
+  model::Study s = with_imbalance(example("rotary-pendulum-12in.json"));
+  s.analysis.forced.rpm = model::Range{40.0 * units::kRpm, 200.0 * units::kRpm, 400};
+  Progress progress;
+  auto running = std::async(std::launch::async, [&] { return run("forced", s, progress); });
+  // The stages in order: the static state, the modes, then one per rpm point.
+  std::vector<std::string> seen;
+  while (progress.stage().rfind("rpm 3 of 401", 0) != 0 &&
+         running.wait_for(std::chrono::milliseconds(1)) != std::future_status::ready) {
+    const std::string stage = progress.stage();
+    if (seen.empty() || seen.back() != stage) seen.push_back(stage);
+  }
+  progress.cancel();
+  const Result r = running.get();
+  EXPECT_TRUE(r.cancelled);
+  EXPECT_TRUE(std::holds_alternative<std::monostate>(r.value));
+  // Left at the next point: the stage is the third or fourth of 401 points, not the end.
+  const std::string last = progress.stage();
+  EXPECT_TRUE(last.rfind("rpm 3 of 401", 0) == 0 || last.rfind("rpm 4 of 401", 0) == 0) << last;
+  EXPECT_LT(progress.fraction(), 0.5);
+  ASSERT_GE(seen.size(), 2u);
+  EXPECT_NE(std::find(seen.begin(), seen.end(), "static state"), seen.end());
+  EXPECT_NE(std::find(seen.begin(), seen.end(), "modes about the static state"), seen.end());
+}
+
+TEST(StudyRegistry, CancelStopsTheForcedMapWithinARow) {
+  // One WOB row of 400 rpm points: the cancel is seen between points, not only between rows.
+  model::Study s = with_imbalance(example("rotary-pendulum-12in.json"));
+  s.analysis.lateral_map.wob =
+      model::Range{50.0 * units::kKilonewton, 50.0 * units::kKilonewton, 0};
+  s.analysis.forced.rpm = model::Range{40.0 * units::kRpm, 200.0 * units::kRpm, 400};
+  Progress progress;
+  auto running = std::async(std::launch::async, [&] { return run("forced-map", s, progress); });
+  while (progress.stage().rfind("row 1 of 1", 0) != 0 &&
+         running.wait_for(std::chrono::milliseconds(1)) != std::future_status::ready) {
+  }
+  progress.cancel();
+  const Result r = running.get();
+  // Between rows only, the one row would run to its end and the map return a result.
+  EXPECT_TRUE(r.cancelled);
+  EXPECT_TRUE(std::holds_alternative<std::monostate>(r.value));
 }
 
 TEST(StudyRegistry, CancelBeforeTheStartRunsNothing) {

@@ -70,8 +70,14 @@ struct ForcedMap {
 // throw to abandon the map between rows (the GUI's Cancel): the exception leaves analyse_forced_map
 // and nothing is returned.
 using ForcedMapProgress = std::function<void(int row, int rows)>;
+// Called between the steps inside every row (statics, modes, each rpm point), concurrently from
+// the threads that solve rows: it must be thread-safe. It may throw to abandon the map within a
+// row (the GUI's and the sweep's Cancel, within one rpm point); the exception leaves
+// analyse_forced_map once the running rows have stopped.
+using ForcedMapCancelCheck = std::function<void()>;
 
 ForcedMap analyse_forced_map(const model::Study& study, const ForcedMapOptions& options,
-                             const ForcedMapProgress& progress = {});
+                             const ForcedMapProgress& progress = {},
+                             const ForcedMapCancelCheck& check_cancel = {});
 
 }  // namespace bhadyn::pro

@@ -22,6 +22,7 @@
 // alternating bending stress is bounded by (c / I)(|M_static| + sum of the non-frozen whirl
 // components) and is compared with ForcedOptions::endurance_limit.
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -167,8 +168,16 @@ std::vector<std::string> forced_excitations(const model::Study& study,
 // The sentence that says nothing excites the model, and what to add.
 extern const char* const kNothingExcites;
 
+// Progress of one forced response: called with the fraction done (0 to 1) and the stage ("static
+// state", "modes", "rpm 12 of 41") before each step, from the thread that solves. It may throw to
+// abandon the analysis between two steps (a Cancel: the longest step is one rpm point, well
+// under a second on the shipped examples); the exception leaves analyse_forced and nothing is
+// returned.
+using ForcedProgress = std::function<void(double fraction, const std::string& stage)>;
+
 // Statics of the bend-free string (forced_static_state), modes (mode_count) and the sweep.
-ForcedResult analyse_forced(const model::Study& study, const ForcedOptions& options);
+ForcedResult analyse_forced(const model::Study& study, const ForcedOptions& options,
+                            const ForcedProgress& progress = {});
 
 // The state the vibrations are linearised about. A bent housing / bent sub turns with the
 // string, so its kink is harmonic with zero mean: the mean (static) state is that of the string
@@ -182,6 +191,6 @@ StaticsResult forced_static_state(const model::Study& study, const ForcedOptions
 // be forced_static_state(study, options) (asserted: no bend in its model); `study` is the case as
 // given, with its bends.
 ForcedResult forced_about_state(StaticsResult statics, const model::Study& study,
-                                const ForcedOptions& options);
+                                const ForcedOptions& options, const ForcedProgress& progress = {});
 
 }  // namespace bhadyn::pro
