@@ -36,12 +36,17 @@ bhadyn_add_layer(basic DEPS analytic fem)
 bhadyn_add_layer(pro DEPS basic fem bhadyn::lapacke)
 bhadyn_add_layer(td DEPS pro fem)
 bhadyn_add_layer(study DEPS io analytic basic pro td)
-bhadyn_add_layer(report DEPS io analytic basic pro td nlohmann_json::nlohmann_json)
+bhadyn_add_layer(report DEPS io analytic basic pro td nlohmann_json::nlohmann_json PkgConfig::CAIRO
+                 PkgConfig::NETTLE)
 # The BHA in the hole as a triangle-mesh scene, exported through assimp (glb, obj, stl, ply).
 bhadyn_add_layer(scene DEPS pro assimp::assimp)
 if(BHADYN_BUILD_GUI)
   bhadyn_add_layer(render DEPS study report scene bhadyn::imgui bhadyn::osmesa bhadyn::stb)
-  bhadyn_add_layer(gui DEPS render study bhadyn::glfw)
+  # The case report (`bhadyn report`, the GUI's "Export report"): analyses through study, plots
+  # through render, written by report's HTML and PDF writers.
+  bhadyn_add_layer(publish DEPS render report study)
+  target_compile_definitions(bhadyn_publish PRIVATE BHADYN_VERSION="${PROJECT_VERSION}")
+  bhadyn_add_layer(gui DEPS publish render study bhadyn::glfw)
 endif()
 
 add_subdirectory(src/app)

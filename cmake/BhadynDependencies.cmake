@@ -23,6 +23,12 @@ target_include_directories(bhadyn::spectra INTERFACE ${SPECTRA_INCLUDE_DIR})
 # which builds without the GUI.
 find_package(assimp REQUIRED)
 
+# The report (report/document.hpp): cairo's PDF surface draws the PDF (Debian 12: libcairo2-dev);
+# nettle (nettle-dev) gives the SHA-256 of the case file on the cover and the base64 of the HTML's
+# inline images. Used by the report layer only.
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+pkg_check_modules(NETTLE REQUIRED IMPORTED_TARGET nettle)
+
 if(BHADYN_BUILD_GUI)
   pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
   pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)

@@ -21,7 +21,7 @@ endfunction()
 
 set(BHADYN_TEST_LAYERS model io witsml analytic fem basic pro td study report scene)
 if(BHADYN_BUILD_GUI)
-  list(APPEND BHADYN_TEST_LAYERS render gui)
+  list(APPEND BHADYN_TEST_LAYERS render publish gui)
 endif()
 foreach(layer IN LISTS BHADYN_TEST_LAYERS)
   bhadyn_add_test_group(${layer} test unit)

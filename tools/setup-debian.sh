@@ -21,6 +21,11 @@ packages=(
   # GLFW, Dear ImGui (+ stb for PNG), assimp, fonts
   libosmesa6-dev libgl-dev libgl1-mesa-dri libglfw3-dev libimgui-dev libstb-dev libassimp-dev
   fonts-dejavu-core
+  # bhadyn report: cairo draws the PDF report (PDF surface, text in DejaVu Sans); nettle hashes the
+  # case file (SHA-256 on the cover) and base64-encodes the HTML report's inline images
+  libcairo2-dev nettle-dev
+  # report tests: pdftotext / pdftoppm read the PDF back, headless Chromium renders the HTML
+  poppler-utils chromium
   # tests: GoogleTest, a virtual X server for the windowed GUI test, xdotool to click in it
   libgtest-dev libgmock-dev xvfb xauth xdotool
   # independent FE cross-check (CalculiX)

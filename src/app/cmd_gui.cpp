@@ -84,6 +84,7 @@ int run_gui(const GuiOptions& o) {
   std::string title;
   while (driver->open() && !app.quit_requested) {
     driver->frame([&] { gui::draw_app(app); });
+    app.export_pending_report();
     if (window != nullptr && title != app.title()) {
       title = app.title();
       window->set_title("bhadyn - " + title);

@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <charconv>
 
+#include "bhadyn/io/atomic_file.hpp"
 #include "bhadyn/io/case_file.hpp"
 #include "bhadyn/io/tool_library.hpp"
 #include "bhadyn/model/error.hpp"
+#include "bhadyn/witsml/witsml_import.hpp"
 
 namespace bhadyn::app {
 
@@ -32,6 +34,25 @@ std::vector<std::filesystem::path> find_examples() {
 gui::AppServices gui_services() {
   gui::AppServices s;
   s.load_study = [](const std::filesystem::path& p) { return io::load_study(p); };
+  s.import_witsml = [](const std::filesystem::path& p) {
+    // As `bhadyn import witsml FILE`: the case in oilfield units, validated.
+    witsml::WitsmlData data;
+    witsml::read_witsml_document(io::read_file(p), p.string(), data);
+    gui::ImportedCase out;
+    try {
+      out.study = witsml::build_study(data, io::default_tool_library());
+      out.study.units = units::UnitSystem::kOilfield;
+      model::validate(out.study);
+    } catch (const InputError& e) {
+      throw e.with_file(p.string());
+    }
+    out.mapped = data.mapped;
+    out.skipped = witsml::summarize_skipped(data.skipped);
+    out.warnings = data.warnings;
+    for (const std::string& w : model::warnings(out.study))
+      out.warnings.push_back(w);
+    return out;
+  };
   s.save_study = [](const model::Study& st, const std::filesystem::path& p) {
     io::save_study(st, p);
   };

@@ -1,8 +1,14 @@
 #include "bhadyn/gui/app.hpp"
 
-#include <algorithm>
+#include <imgui.h>
 
+#include <algorithm>
+#include <cctype>
+
+#include "bhadyn/io/atomic_file.hpp"
+#include "bhadyn/io/case_file.hpp"
 #include "bhadyn/model/error.hpp"
+#include "bhadyn/publish/report_builder.hpp"
 
 namespace bhadyn::gui {
 
@@ -22,7 +28,34 @@ void App::new_study() {
   set_status("New study");
 }
 
+bool App::open_witsml(const std::filesystem::path& file) {
+  try {
+    ImportedCase imported = services_.import_witsml(file);
+    study = std::move(imported.study);
+    units = study.units;
+    path.clear();             // unsaved: Save asks for a case file name
+    saved_ = model::Study{};  // and the title says [modified]
+    undo.reset(study);
+    result.reset();
+    three_d.reset();
+    selected_component = selected_station = -1;
+    set_status("Imported WITSML " + file.filename().string() + ": " +
+               std::to_string(imported.mapped.size()) + " item(s) mapped, " +
+               std::to_string(imported.skipped.size()) + " skipped (unsaved case)");
+    import_summary = std::move(imported);
+    show_import_summary = true;
+    return true;
+  } catch (const std::exception& e) {
+    set_status(std::string("cannot import WITSML: ") + e.what(), true);
+    return false;
+  }
+}
+
 bool App::open(const std::filesystem::path& file) {
+  std::string ext = file.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (ext == ".xml" && services_.import_witsml) return open_witsml(file);
   if (!services_.load_study) {
     set_status("cannot open " + file.string() + ": no case-file loader in this build", true);
     return false;
@@ -98,6 +131,47 @@ void App::end_frame(bool editing) {
       result = std::move(out);
     }
   }
+}
+
+void App::request_report(const std::filesystem::path& file) {
+  try {
+    publish::report_format_from_path(file.string(), "report file");
+    pending_report_ = file;
+    set_status("Report: building " + file.filename().string() + " ...");
+  } catch (const std::exception& e) {
+    set_status(e.what(), true);
+  }
+}
+
+bool App::export_pending_report() {
+  if (pending_report_.empty()) return false;
+  const std::filesystem::path file = pending_report_;
+  pending_report_.clear();
+  // The report draws its plots in an ImGui context of its own: the GUI's comes back afterwards
+  // (the drivers make their GL context current at the start of every frame).
+  ImGuiContext* gui_context = ImGui::GetCurrentContext();
+  try {
+    publish::ReportOptions options;
+    options.system = units;
+    if (!path.empty() && !dirty()) {
+      options.case_label = path.filename().string();
+      options.case_bytes = io::read_file(path);
+    } else {
+      options.case_label = "unsaved case (hash of its JSON)";
+      options.case_bytes = io::study_to_json(study).dump(2);
+    }
+    const report::DocumentFormat format =
+        publish::report_format_from_path(file.string(), "report file");
+    const report::Document doc = publish::build_report(study, options);
+    report::write_document(file, doc, format);
+    ImGui::SetCurrentContext(gui_context);
+    set_status("Report: wrote " + file.string() + " (" + std::to_string(doc.sections.size()) +
+               " sections)");
+  } catch (const std::exception& e) {
+    ImGui::SetCurrentContext(gui_context);
+    set_status(std::string("Report: ") + e.what(), true);
+  }
+  return true;
 }
 
 std::string App::title() const {

@@ -50,6 +50,11 @@ void draw_menus(App& app) {
     app.path_input = app.path.empty() ? "study.json" : app.path.string();
     app.show_save_as = true;
   }
+  if (menu_item("Export report...", nullptr, open)) {
+    const std::string stem = app.path.empty() ? std::string("report") : app.path.stem().string();
+    if (app.report_path_input.empty()) app.report_path_input = stem + "-report.pdf";
+    app.show_export_report = true;
+  }
   if (open) {
     ImGui::Separator();
     if (begin_menu("Recent files")) {
@@ -153,7 +158,7 @@ void path_dialog(App& app, const char* title, bool* show, const char* action, bo
   }
   ImGui::SetNextWindowSize(ImVec2(36.0f * ImGui::GetFontSize(), 0.0f));
   if (ImGui::BeginPopupModal(title, nullptr, ImGuiWindowFlags_NoSavedSettings)) {
-    text("Case file path:");
+    text(is_open ? "Case file (.json) or WITSML file (.xml):" : "Case file path:");
     ImGui::SetNextItemWidth(-FLT_MIN);
     input_text("##path", "path", &app.path_input);
     if (is_open && !app.services().examples.empty()) {
@@ -172,6 +177,53 @@ void path_dialog(App& app, const char* title, bool* show, const char* action, bo
       text_colored(ImVec4(0.75f, 0.1f, 0.05f, 1.0f), "%s", app.status().c_str());
     ImGui::EndPopup();
   }
+}
+
+// File > Export report: the report of the study as HTML or PDF (from the extension).
+void report_dialog(App& app) {
+  const char* title = "Export report";
+  if (app.show_export_report) {
+    ImGui::OpenPopup(title);
+    app.show_export_report = false;
+  }
+  ImGui::SetNextWindowSize(ImVec2(36.0f * ImGui::GetFontSize(), 0.0f));
+  if (ImGui::BeginPopupModal(title, nullptr, ImGuiWindowFlags_NoSavedSettings)) {
+    text("Report file (.html or .pdf):");
+    ImGui::SetNextItemWidth(-FLT_MIN);
+    input_text("##report path", "report path", &app.report_path_input);
+    text_disabled(
+        "Cover, BHA, survey, critical speeds, NATFREQ, buckling, snaking, lateral map "
+        "and statics, in the display units.");
+    if (button("Export", !app.report_path_input.empty())) {
+      app.request_report(app.report_path_input);
+      if (!app.status_is_error()) ImGui::CloseCurrentPopup();
+    }
+    ImGui::SameLine();
+    if (button("Cancel##report")) ImGui::CloseCurrentPopup();
+    if (app.status_is_error())
+      text_colored(ImVec4(0.75f, 0.1f, 0.05f, 1.0f), "%s", app.status().c_str());
+    ImGui::EndPopup();
+  }
+}
+
+// What the last WITSML import mapped and skipped.
+void import_window(App& app) {
+  if (!app.show_import_summary || !app.import_summary) return;
+  ImGui::SetNextWindowSize(ImVec2(34.0f * ImGui::GetFontSize(), 0.0f), ImGuiCond_Appearing);
+  if (ImGui::Begin("WITSML import", &app.show_import_summary, ImGuiWindowFlags_NoSavedSettings)) {
+    const ImportedCase& c = *app.import_summary;
+    text("Mapped:");
+    for (const std::string& m : c.mapped)
+      text("  %s", m.c_str());
+    text("Skipped (not used by bhadyn):%s", c.skipped.empty() ? " none" : "");
+    for (const std::string& m : c.skipped)
+      text("  %s", m.c_str());
+    for (const std::string& w : c.warnings)
+      text_colored(ImVec4(0.6f, 0.36f, 0.0f, 1.0f), "Warning: %s", w.c_str());
+    text_disabled("The case is not saved yet: File > Save As writes it as a case file.");
+    if (button("Close##import")) app.show_import_summary = false;
+  }
+  ImGui::End();
 }
 
 void info_windows(App& app) {
@@ -289,8 +341,10 @@ void draw_app(App& app) {
   status_bar(app);
   path_dialog(app, "Open case file", &app.show_open, "Open", true);
   path_dialog(app, "Save case file as", &app.show_save_as, "Save", false);
+  report_dialog(app);
   ImGui::End();
   info_windows(app);
+  import_window(app);
   app.end_frame(ImGui::IsAnyItemActive());
 }
 

@@ -37,7 +37,10 @@ std::string visible_summary() {
 
 ScriptResult run_script(App& app, FrameDriver& driver, const std::vector<ScriptLine>& lines,
                         std::ostream& log) {
-  auto draw = [&] { driver.frame([&] { draw_app(app); }); };
+  auto draw = [&] {
+    driver.frame([&] { draw_app(app); });
+    app.export_pending_report();
+  };
   auto frames = [&](int n) {
     for (int i = 0; i < n; ++i)
       draw();

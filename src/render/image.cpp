@@ -30,13 +30,11 @@ Image read_framebuffer(int width, int height) {
   return img;
 }
 
-void write_png(const std::filesystem::path& path, const Image& image) {
+std::string encode_png(const Image& image) {
   if (image.width <= 0 || image.height <= 0 ||
       image.rgba.size() != static_cast<std::size_t>(image.width) * image.height * 4) {
-    throw std::runtime_error(path.string() + ": empty or inconsistent image");
+    throw std::runtime_error("empty or inconsistent image");
   }
-  // Encode in memory, then write through a temporary file renamed over the target (as the case
-  // saves do): a failed write never leaves a truncated PNG where a good one was.
   std::string png;
   const auto append = [](void* context, void* data, int size) {
     static_cast<std::string*>(context)->append(static_cast<const char*>(data),
@@ -44,7 +42,19 @@ void write_png(const std::filesystem::path& path, const Image& image) {
   };
   if (stbi_write_png_to_func(append, &png, image.width, image.height, 4, image.rgba.data(),
                              image.width * 4) == 0) {
-    throw std::runtime_error(path.string() + ": cannot encode the PNG");
+    throw std::runtime_error("cannot encode the PNG");
+  }
+  return png;
+}
+
+void write_png(const std::filesystem::path& path, const Image& image) {
+  // Encode in memory, then write through a temporary file renamed over the target (as the case
+  // saves do): a failed write never leaves a truncated PNG where a good one was.
+  std::string png;
+  try {
+    png = encode_png(image);
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(path.string() + ": " + e.what());
   }
   if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
   io::write_file_atomic(path, png);

@@ -3,7 +3,7 @@
 #    and is named in the README command table;
 #  - every option and argument of `bhadyn COMMAND --help` is in that command's row;
 #  - every option in a row exists in that command's --help (rows of commands that this build
-#    leaves out, render and gui without the GUI, are skipped when GUI is OFF).
+#    leaves out, render, report and gui without the GUI, are skipped when GUI is OFF).
 # cmake -DBHADYN=exe -DSOURCE=dir -DGUI=ON|OFF -P help_docs.cmake
 cmake_policy(SET CMP0057 NEW)
 set(errors "")
@@ -65,7 +65,7 @@ foreach(name IN LISTS row_names)
   string(REPLACE " " ";" words "${name}")
   list(GET words 0 cmd)
   if(NOT cmd IN_LIST commands)
-    if(GUI STREQUAL "OFF" AND (cmd STREQUAL "render" OR cmd STREQUAL "gui"))
+    if(GUI STREQUAL "OFF" AND (cmd STREQUAL "render" OR cmd STREQUAL "gui" OR cmd STREQUAL "report"))
       continue()
     endif()
     string(APPEND errors "docs/file-format.md: row `${name}` is not a command of bhadyn --help\n")

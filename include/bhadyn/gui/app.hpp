@@ -19,8 +19,19 @@
 
 namespace bhadyn::gui {
 
+// A case built from a WITSML file (File > Open of a .xml file): the study and what the import
+// mapped, skipped (element paths bhadyn does not use, summarised) and warned about.
+struct ImportedCase {
+  model::Study study;
+  std::vector<std::string> mapped;
+  std::vector<std::string> skipped;
+  std::vector<std::string> warnings;
+};
+
 struct AppServices {
   std::function<model::Study(const std::filesystem::path&)> load_study;  // throws InputError
+  // WITSML 1.4.1.1 import of one file (throws InputError); empty: .xml files are not opened.
+  std::function<ImportedCase(const std::filesystem::path&)> import_witsml;
   std::function<void(const model::Study&, const std::filesystem::path&)> save_study;
   std::function<const io::ToolLibrary&()> tool_library;  // empty: no library
   std::vector<std::filesystem::path> examples;           // File > Examples
@@ -62,6 +73,11 @@ class App {
   bool show_open = false;
   bool show_save_as = false;
   std::string path_input;  // Open / Save As dialogs
+  bool show_export_report = false;
+  std::string report_path_input;  // Export report dialog: FILE.html or FILE.pdf
+  // The last WITSML import (File > Open of a .xml file): shown in the "WITSML import" window.
+  std::optional<ImportedCase> import_summary;
+  bool show_import_summary = false;
   bool quit_requested = false;
   std::string focus_tab;  // a tab to bring to front next frame ("Tool library")
 
@@ -78,6 +94,13 @@ class App {
   bool save();  // to `path`; false when untitled (the GUI then asks for a path)
   bool save_as(const std::filesystem::path& file);
   bool run_analysis(const std::string& id);
+  // Asks for the report of the study (publish/report_builder.hpp) in FILE.html or FILE.pdf: the
+  // report is built after the current frame (export_pending_report), as it draws its plots in an
+  // off-screen context of its own. The GUI waits while it builds (seconds to a minute).
+  void request_report(const std::filesystem::path& file);
+  // Between frames (the drivers' loops): builds and writes a requested report; the result goes to
+  // the status line ("Report: wrote FILE ...", or the error). False when none was requested.
+  bool export_pending_report();
   void do_undo() { undo.undo(study); }
   void do_redo() { undo.redo(study); }
   // End of frame: commit edits to the undo history, collect a finished analysis.
@@ -96,7 +119,9 @@ class App {
 
  private:
   void add_recent(const std::filesystem::path& file);
+  bool open_witsml(const std::filesystem::path& file);
   AppServices services_;
+  std::filesystem::path pending_report_;  // empty = none
   model::Study saved_;
   std::vector<std::filesystem::path> recent_;
   std::string status_ = "Ready";

@@ -3,6 +3,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <string>
 #include <vector>
 
 namespace bhadyn::render {
@@ -19,6 +20,9 @@ struct Image {
 // Reads the current GL context's colour buffer (glReadPixels), flips it to top-row-first and
 // forces alpha to 255 (ImGui blends into a transparent clear colour otherwise).
 Image read_framebuffer(int width, int height);
+
+// The PNG file bytes of an image (stb_image_write); throws std::runtime_error on an empty image.
+std::string encode_png(const Image& image);
 
 // Writes a PNG atomically (io::write_file_atomic: a temporary file renamed over the target, so an
 // existing file survives a failed write); throws std::runtime_error (InputError for the file
