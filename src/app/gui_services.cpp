@@ -34,17 +34,19 @@ std::vector<std::filesystem::path> find_examples() {
 gui::AppServices gui_services() {
   gui::AppServices s;
   s.load_study = [](const std::filesystem::path& p) { return io::load_study(p); };
-  s.import_witsml = [](const std::filesystem::path& p) {
-    // As `bhadyn import witsml FILE`: the case in oilfield units, validated.
+  s.import_witsml = [](const std::vector<std::filesystem::path>& files) {
+    // As `bhadyn import witsml FILE...`: the case in oilfield units, validated.
     witsml::WitsmlData data;
-    witsml::read_witsml_document(io::read_file(p), p.string(), data);
+    for (const std::filesystem::path& f : files)
+      witsml::read_witsml_document(io::read_file(f), f.string(), data);
+    const std::string label = files.size() == 1 ? files.front().string() : "WITSML files";
     gui::ImportedCase out;
     try {
       out.study = witsml::build_study(data, io::default_tool_library());
       out.study.units = units::UnitSystem::kOilfield;
       model::validate(out.study);
     } catch (const InputError& e) {
-      throw e.with_file(p.string());
+      throw e.with_file(label);
     }
     out.mapped = data.mapped;
     out.skipped = witsml::summarize_skipped(data.skipped);

@@ -28,9 +28,9 @@ void App::new_study() {
   set_status("New study");
 }
 
-bool App::open_witsml(const std::filesystem::path& file) {
+bool App::open_witsml(const std::vector<std::filesystem::path>& files) {
   try {
-    ImportedCase imported = services_.import_witsml(file);
+    ImportedCase imported = services_.import_witsml(files);
     study = std::move(imported.study);
     units = study.units;
     path.clear();             // unsaved: Save asks for a case file name
@@ -39,9 +39,12 @@ bool App::open_witsml(const std::filesystem::path& file) {
     result.reset();
     three_d.reset();
     selected_component = selected_station = -1;
-    set_status("Imported WITSML " + file.filename().string() + ": " +
-               std::to_string(imported.mapped.size()) + " item(s) mapped, " +
-               std::to_string(imported.skipped.size()) + " skipped (unsaved case)");
+    std::string names;
+    for (const std::filesystem::path& f : files)
+      names += (names.empty() ? "" : ", ") + f.filename().string();
+    set_status("Imported WITSML " + names + ": " + std::to_string(imported.mapped.size()) +
+               " item(s) mapped, " + std::to_string(imported.skipped.size()) +
+               " skipped (unsaved case)");
     import_summary = std::move(imported);
     show_import_summary = true;
     return true;
@@ -51,11 +54,41 @@ bool App::open_witsml(const std::filesystem::path& file) {
   }
 }
 
-bool App::open(const std::filesystem::path& file) {
-  std::string ext = file.extension().string();
+namespace {
+
+std::string lower_extension(const std::filesystem::path& p) {
+  std::string ext = p.extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(),
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  if (ext == ".xml" && services_.import_witsml) return open_witsml(file);
+  return ext;
+}
+
+// "a.xml; b.xml" -> the WITSML files; empty when `text` is not a list of .xml files.
+std::vector<std::filesystem::path> witsml_files(const std::string& text) {
+  std::vector<std::filesystem::path> out;
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    std::size_t end = text.find(';', start);
+    if (end == std::string::npos) end = text.size();
+    std::string item = text.substr(start, end - start);
+    item.erase(0, item.find_first_not_of(' '));
+    item.erase(item.find_last_not_of(' ') + 1);
+    if (!item.empty()) {
+      if (lower_extension(item) != ".xml") return {};
+      out.emplace_back(item);
+    }
+    start = end + 1;
+  }
+  return out;
+}
+
+}  // namespace
+
+bool App::open(const std::filesystem::path& file) {
+  if (services_.import_witsml) {
+    const std::vector<std::filesystem::path> files = witsml_files(file.string());
+    if (!files.empty()) return open_witsml(files);
+  }
   if (!services_.load_study) {
     set_status("cannot open " + file.string() + ": no case-file loader in this build", true);
     return false;

@@ -158,7 +158,8 @@ void path_dialog(App& app, const char* title, bool* show, const char* action, bo
   }
   ImGui::SetNextWindowSize(ImVec2(36.0f * ImGui::GetFontSize(), 0.0f));
   if (ImGui::BeginPopupModal(title, nullptr, ImGuiWindowFlags_NoSavedSettings)) {
-    text(is_open ? "Case file (.json) or WITSML file (.xml):" : "Case file path:");
+    text(is_open ? "Case file (.json) or WITSML files (.xml; several separated by ';'):"
+                 : "Case file path:");
     ImGui::SetNextItemWidth(-FLT_MIN);
     input_text("##path", "path", &app.path_input);
     if (is_open && !app.services().examples.empty()) {

@@ -218,3 +218,29 @@ file(WRITE ${gui_out}/3d_view_mode.txt
 add_test(NAME gui.headless.3d_view_mode COMMAND bash -c
          "rm -f ${gui_out}/3d_view_mode.png && ${bhadyn_exe} gui --headless --size 1280x800 --script ${gui_out}/3d_view_mode.txt && ${png_check_exe} ${gui_out}/3d_view_mode.png 1280 800")
 set_tests_properties(gui.headless.3d_view_mode PROPERTIES LABELS gui ENVIRONMENT ${example_env})
+
+# File > Export report (issue 19), headless on the small case: the dialog writes a PDF whose text
+# holds the critical-speed table and whose pages all render, the status line says so, and the GUI
+# draws on afterwards (the report's plots use an ImGui and GL context of their own).
+set(report_pdf ${gui_out}/gui_report.pdf)
+file(WRITE ${gui_out}/export_report.txt "open ${gui_case}\nclick \"Export report...\"\nset \"report path\" \"${report_pdf}\"\nclick \"Export\"\nexpect \"Report: wrote\"\nexpect-not \"Error\"\ntab \"Analysis\"\nclick \"Check study\"\nwait\nexpect \"Study check: valid\"\nscreenshot ${gui_out}/export_report.png\n")
+add_test(NAME gui.headless.export_report COMMAND bash -c
+         "rm -f ${report_pdf} ${gui_out}/export_report.png && ${bhadyn_exe} gui --headless --size 1280x800 --script ${gui_out}/export_report.txt && pdftotext -layout ${report_pdf} - | grep -q 'Critical rotary speeds' && pdftoppm -png -r 20 ${report_pdf} ${gui_out}/gui_report_page && ${png_check_exe} ${gui_out}/export_report.png 1280 800")
+# A bad report path: the error is on the status line, nothing is written.
+file(WRITE ${gui_out}/export_report_bad.txt "open ${gui_case}\nclick \"Export report...\"\nset \"report path\" \"${gui_out}/report.docx\"\nclick \"Export\"\nexpect \"expected a .html or .pdf file\"\n")
+add_test(NAME gui.headless.export_report_bad_path COMMAND bash -c
+         "${bhadyn_exe} gui --headless --size 1280x800 --script ${gui_out}/export_report_bad.txt && test ! -e ${gui_out}/report.docx")
+# File > Open of WITSML files (issue 19): the four files of tests/data/witsml open as one unsaved
+# case, the "WITSML import" window lists what was mapped and skipped, and the case checks valid.
+set(witsml_dir ${CMAKE_CURRENT_SOURCE_DIR}/data/witsml)
+file(WRITE ${gui_out}/open_witsml.txt "open \"${witsml_dir}/trajectory.xml; ${witsml_dir}/tubular.xml; ${witsml_dir}/wbgeometry.xml; ${witsml_dir}/bharun.xml\"\nexpect \"Imported WITSML trajectory.xml, tubular.xml, wbgeometry.xml, bharun.xml\"\nexpect \"trajectory: 5 survey stations\"\nexpect \"wbGeometry: 2 hole sections\"\nexpect \"Skipped (not used by bhadyn):\"\nexpect \"trajectory/trajectoryStation[*]/corUsed\"\nexpect \"[modified]\"\nexpect \"4 components\"\ntab \"Analysis\"\nclick \"Check study\"\nwait\nexpect \"Study check: valid\"\n")
+add_test(NAME gui.headless.open_witsml COMMAND ${bhadyn_exe} gui --headless --size 1280x800
+         --script ${gui_out}/open_witsml.txt)
+# A single WITSML file is not a case: the import's error is on the status line.
+file(WRITE ${gui_out}/open_witsml_alone.txt "open \"${witsml_dir}/tubular.xml\"\n")
+bhadyn_cli_test(gui.headless.open_witsml_alone 1
+                ARGS gui --headless --size 1280x800 --script ${gui_out}/open_witsml_alone.txt
+                OUTPUT "cannot import WITSML: .*no trajectoryStation in the files" LABELS gui)
+set_tests_properties(gui.headless.export_report gui.headless.export_report_bad_path
+                     gui.headless.open_witsml PROPERTIES LABELS gui ENVIRONMENT ${example_env}
+                     TIMEOUT 600)

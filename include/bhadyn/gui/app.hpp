@@ -30,8 +30,10 @@ struct ImportedCase {
 
 struct AppServices {
   std::function<model::Study(const std::filesystem::path&)> load_study;  // throws InputError
-  // WITSML 1.4.1.1 import of one file (throws InputError); empty: .xml files are not opened.
-  std::function<ImportedCase(const std::filesystem::path&)> import_witsml;
+  // WITSML 1.4.1.1 import of the files of one case (a trajectory, a tubular, a wbGeometry and
+  // bhaRun file: one object type per WITSML file), as `bhadyn import witsml FILE...`; throws
+  // InputError. Empty: .xml files are not opened.
+  std::function<ImportedCase(const std::vector<std::filesystem::path>&)> import_witsml;
   std::function<void(const model::Study&, const std::filesystem::path&)> save_study;
   std::function<const io::ToolLibrary&()> tool_library;  // empty: no library
   std::vector<std::filesystem::path> examples;           // File > Examples
@@ -90,6 +92,8 @@ class App {
 
   // [SECTION] actions (also what the menus call). Errors go to the status line, never throw.
   void new_study();
+  // A case file (.json), or WITSML files (.xml, several separated by ';': "a.xml; b.xml"),
+  // imported as an unsaved case.
   bool open(const std::filesystem::path& file);
   bool save();  // to `path`; false when untitled (the GUI then asks for a path)
   bool save_as(const std::filesystem::path& file);
@@ -119,7 +123,7 @@ class App {
 
  private:
   void add_recent(const std::filesystem::path& file);
-  bool open_witsml(const std::filesystem::path& file);
+  bool open_witsml(const std::vector<std::filesystem::path>& files);
   AppServices services_;
   std::filesystem::path pending_report_;  // empty = none
   model::Study saved_;
