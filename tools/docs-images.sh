@@ -41,5 +41,17 @@ PY
 "$BHADYN" render 3d-view "$motor" --view side --exaggeration 3 --size 1100x600 \
   -o "$out/render_3d_view_side.png"
 "$BHADYN" gui --headless --size 1280x800 --script "$out/gui_tour.txt"
+# One page of the PDF report (docs/examples/report.md): the critical-speeds section's first page,
+# found through its heading, rendered by pdftoppm (poppler-utils) at 80 dpi.
+report_pdf=$(mktemp --suffix=.pdf)
+trap 'rm -f "$threshold_case" "$report_pdf"' EXIT
+"$BHADYN" report "$main" --analyses critical-speeds -o "$report_pdf"
+pages=$(pdfinfo "$report_pdf" | awk '/^Pages:/ {print $2}')
+for ((page = 3; page <= pages; page++)); do
+  if pdftotext -f "$page" -l "$page" "$report_pdf" - | grep -q "^4. Critical speeds"; then
+    pdftoppm -png -r 80 -f "$page" -l "$page" -singlefile "$report_pdf" "$out/report_critical_speeds_page"
+    break
+  fi
+done
 rm -f "$out"/*.png.layout  # the screenshots' panel layouts (for the tests), not pictures
 echo "docs-images: wrote $(ls "$out"/*.png | wc -l) pictures in $out"

@@ -181,7 +181,11 @@ report::Section analysis_section(const SectionSpec& spec, const model::Study& st
   std::vector<study::Result> results;
   try {
     for (const std::string& name : spec.analyses) {
-      results.push_back(study::run(name, study, progress));
+      if (results.empty() && spec.options) {
+        results.push_back(study::run(name, study, spec.options(study), progress));
+      } else {
+        results.push_back(study::run(name, study, progress));
+      }
       if (results.back().cancelled) {
         s.blocks.push_back(Paragraph{"Cancelled before this analysis finished: no results.",
                                      Paragraph::Style::kError});

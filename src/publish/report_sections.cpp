@@ -144,7 +144,17 @@ std::vector<SectionSpec> make_specs() {
       {"lateral-map", {"lateral-map"}, {"lateral-map"}, lateral_map_blocks},
       {"statics", {"statics"}, {"bending-moment"}, statics_blocks},
       {"modal", {"modal"}, {"statics-modes"}, modal_blocks},
-      {"forced", {"forced"}, {"resonance-curve"}, forced_blocks},
+      {"forced",
+       {"forced"},
+       {"resonance-curve"},
+       forced_blocks,
+       [](const model::Study& s) -> study::Options {
+         // The resonance table, the verdict and the peak; the profile of every rpm point (pages
+         // of numbers) stays in `bhadyn forced --json`.
+         pro::ForcedOptions o = pro::ForcedOptions::from_study(s);
+         o.keep_profiles = false;
+         return o;
+       }},
       {"forced-map", {"forced-map"}, {"forced-map"}, forced_map_blocks},
   };
 }

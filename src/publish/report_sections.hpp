@@ -20,6 +20,9 @@ struct SectionSpec {
   std::function<void(const model::Study&, const std::vector<study::Result>&, units::UnitSystem,
                      std::vector<report::Block>&)>
       blocks;
+  // Options of the first analysis instead of the case's defaults (the forced sweep without the
+  // moment profile of every rpm point); empty = the defaults.
+  std::function<study::Options(const model::Study&)> options{};
 };
 
 const std::vector<SectionSpec>& section_specs();

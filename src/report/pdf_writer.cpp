@@ -253,10 +253,9 @@ class Layout {
     const double row = size * 1.55;
     if (!t.title.empty()) {
       need(14.0 + 3.0 * row);
-      font(kSans, 10.5, true);
       colour(0.1, 0.1, 0.1);
-      text_at(kMarginX, y_ + 10.5, t.title);
-      y_ += 16.0;
+      paragraph(t.title, 10.5, true);  // wrapped: some titles are a sentence
+      y_ -= 2.0;
     } else {
       need(3.0 * row);
     }
