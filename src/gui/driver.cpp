@@ -75,6 +75,10 @@ WindowDriver::~WindowDriver() {
 
 void WindowDriver::frame(const std::function<void()>& ui) {
   impl_->ui->make_current();
+  // Another GL context may have been current since the last frame (File > Export report draws
+  // its plots off-screen through OSMesa): GLX skips making current the context it still believes
+  // current, and GL calls would go to the other one (a black window). Release, then bind.
+  glfwMakeContextCurrent(nullptr);
   glfwMakeContextCurrent(impl_->window);
   glfwPollEvents();
   ImGui_ImplOpenGL2_NewFrame();

@@ -226,6 +226,11 @@ set(report_pdf ${gui_out}/gui_report.pdf)
 file(WRITE ${gui_out}/export_report.txt "open ${gui_case}\nclick \"Export report...\"\nset \"report path\" \"${report_pdf}\"\nclick \"Export\"\nexpect \"Report: wrote\"\nexpect-not \"Error\"\ntab \"Analysis\"\nclick \"Check study\"\nwait\nexpect \"Study check: valid\"\nscreenshot ${gui_out}/export_report.png\n")
 add_test(NAME gui.headless.export_report COMMAND bash -c
          "rm -f ${report_pdf} ${gui_out}/export_report.png && ${bhadyn_exe} gui --headless --size 1280x800 --script ${gui_out}/export_report.txt && pdftotext -layout ${report_pdf} - | grep -q 'Critical rotary speeds' && pdftoppm -png -r 20 ${report_pdf} ${gui_out}/gui_report_page && ${png_check_exe} ${gui_out}/export_report.png 1280 800")
+# The same in a window under Xvfb: after the report's off-screen plots the window must draw again
+# (WindowDriver::frame rebinds its GLX context; without it the screenshot is black).
+file(WRITE ${gui_out}/export_report_window.txt "open ${gui_case}\nclick \"Export report...\"\nset \"report path\" \"${gui_out}/gui_report_window.pdf\"\nclick \"Export\"\nexpect \"Report: wrote\"\ntab \"Analysis\"\nclick \"Check study\"\nwait\nexpect \"Study check: valid\"\nscreenshot ${gui_out}/export_report_window.png\n")
+add_test(NAME gui.window.xvfb_export_report COMMAND bash -c
+         "rm -f ${gui_out}/gui_report_window.pdf ${gui_out}/export_report_window.png && ${xvfb_run} ${bhadyn_exe} gui --size 1280x800 --script ${gui_out}/export_report_window.txt && test -s ${gui_out}/gui_report_window.pdf && ${png_check_exe} ${gui_out}/export_report_window.png 1280 800")
 # A bad report path: the error is on the status line, nothing is written.
 file(WRITE ${gui_out}/export_report_bad.txt "open ${gui_case}\nclick \"Export report...\"\nset \"report path\" \"${gui_out}/report.docx\"\nclick \"Export\"\nexpect \"expected a .html or .pdf file\"\n")
 add_test(NAME gui.headless.export_report_bad_path COMMAND bash -c
@@ -241,6 +246,7 @@ file(WRITE ${gui_out}/open_witsml_alone.txt "open \"${witsml_dir}/tubular.xml\"\
 bhadyn_cli_test(gui.headless.open_witsml_alone 1
                 ARGS gui --headless --size 1280x800 --script ${gui_out}/open_witsml_alone.txt
                 OUTPUT "cannot import WITSML: .*no trajectoryStation in the files" LABELS gui)
-set_tests_properties(gui.headless.export_report gui.headless.export_report_bad_path
+set_tests_properties(gui.headless.export_report gui.window.xvfb_export_report
+                     gui.headless.export_report_bad_path
                      gui.headless.open_witsml PROPERTIES LABELS gui ENVIRONMENT ${example_env}
                      TIMEOUT 600)
