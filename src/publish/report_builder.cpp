@@ -78,7 +78,8 @@ Block study_plot_block(const std::string& name, const model::Study& study,
 std::string status_line(const study::Result& r) {
   std::ostringstream os;
   os << "Status: " << status_name(r.report.status);
-  if (!r.report.message.empty()) os << " - " << r.report.message;
+  if (!r.report.message.empty() && r.report.message != status_name(r.report.status))
+    os << " - " << r.report.message;
   if (!r.report.ok() && r.report.last_residual > 0.0)
     os << " (last residual " << units::format_number(r.report.last_residual, 3) << ")";
   return os.str();
