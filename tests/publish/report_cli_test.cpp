@@ -9,6 +9,7 @@
 #include <cairo.h>
 #include <gtest/gtest.h>
 #include <nettle/base64.h>
+#include <unistd.h>
 
 #include <cstdint>
 #include <cstdlib>
@@ -53,8 +54,11 @@ std::string shell(const std::string& cmd) {
   return out;
 }
 
+// One folder per process: ctest runs each test in a process of its own, in parallel, and each
+// makes the reports anew.
 fs::path out_dir() {
-  const fs::path d = fs::temp_directory_path() / "bhadyn_report_test";
+  const fs::path d =
+      fs::temp_directory_path() / ("bhadyn_report_test_" + std::to_string(::getpid()));
   fs::create_directories(d);
   return d;
 }
@@ -73,6 +77,10 @@ class ReportCli : public ::testing::Test {
     run("report " + kCase + " --analyses critical-speeds,statics -o " + html_.string(), html_rc_);
     int rc = 0;
     run("critical-speeds " + kCase + " --json " + json_.string(), rc);
+  }
+  static void TearDownTestSuite() {
+    std::error_code ec;
+    fs::remove_all(out_dir(), ec);
   }
   static inline fs::path pdf_, html_, json_;
   static inline int pdf_rc_ = -1, html_rc_ = -1;
