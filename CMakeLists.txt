@@ -27,6 +27,8 @@ bhadyn_add_layer(model DEPS Eigen3::Eigen)
 # it Eigen would parallelise its own small dense products, and the barriers of those nested
 # thread teams cost more than they give on a loaded machine). Consumers get libgomp at link time.
 target_link_libraries(bhadyn_model PRIVATE bhadyn::openmp)
+# Signal processing (Welch PSD, peaks) of field data and sensor channels: model and Eigen's FFT.
+bhadyn_add_layer(signal DEPS model Eigen3::Eigen)
 bhadyn_add_layer(io DEPS model nlohmann_json::nlohmann_json bhadyn::hdf5)
 # WITSML 1.4.1.1 import (pugixml) on top of io: it builds a case and writes it through io.
 bhadyn_add_layer(witsml DEPS io pugixml::pugixml)
@@ -35,8 +37,8 @@ bhadyn_add_layer(fem DEPS model bhadyn::cholmod Eigen3::Eigen bhadyn::spectra)
 bhadyn_add_layer(basic DEPS analytic fem)
 bhadyn_add_layer(pro DEPS basic fem bhadyn::lapacke)
 bhadyn_add_layer(td DEPS pro fem)
-bhadyn_add_layer(study DEPS io analytic basic pro td)
-bhadyn_add_layer(report DEPS io analytic basic pro td nlohmann_json::nlohmann_json)
+bhadyn_add_layer(study DEPS io signal analytic basic pro td)
+bhadyn_add_layer(report DEPS io signal analytic basic pro td nlohmann_json::nlohmann_json)
 # The BHA in the hole as a triangle-mesh scene, exported through assimp (glb, obj, stl, ply).
 bhadyn_add_layer(scene DEPS pro assimp::assimp)
 if(BHADYN_BUILD_GUI)

@@ -19,7 +19,7 @@ function(bhadyn_add_test_group layer kind label)
   gtest_discover_tests(${target} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 120)
 endfunction()
 
-set(BHADYN_TEST_LAYERS model io witsml analytic fem basic pro td study report scene)
+set(BHADYN_TEST_LAYERS model signal io witsml analytic fem basic pro td study report scene)
 if(BHADYN_BUILD_GUI)
   list(APPEND BHADYN_TEST_LAYERS render gui)
 endif()

@@ -40,6 +40,9 @@ PY
 "$BHADYN" render forced-map "$threshold_case" -o "$out/render_forced-map.png" "${size[@]}"
 "$BHADYN" render 3d-view "$motor" --view side --exaggeration 3 --size 1100x600 \
   -o "$out/render_3d_view_side.png"
+# Field data against the model: the synthetic record of tools/field-data-example.py.
+"$BHADYN" spectrum examples/field-data/rotary-pendulum-bending-moment.csv --case "$main" \
+  --channel bending_moment --fmax "6 Hz" --png "$out/spectrum_rotary-pendulum.png" >/dev/null
 "$BHADYN" gui --headless --size 1280x800 --script "$out/gui_tour.txt"
 rm -f "$out"/*.png.layout  # the screenshots' panel layouts (for the tests), not pictures
 echo "docs-images: wrote $(ls "$out"/*.png | wc -l) pictures in $out"

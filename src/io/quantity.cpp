@@ -64,6 +64,10 @@ std::string example_of(units::Dimension d, units::Flavour f) {
       return "20 in2";
     case D::kSecondMoment:
       return "150 in4";
+    case D::kVelocity:
+      return "0.5 m/s";
+    case D::kAcceleration:
+      return "2 g";
     case D::kDimensionless:
       return "0.25";
   }

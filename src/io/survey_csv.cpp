@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "bhadyn/io/atomic_file.hpp"
+#include "bhadyn/io/csv.hpp"
 #include "bhadyn/model/error.hpp"
 #include "bhadyn/model/text.hpp"
 
@@ -23,34 +24,6 @@ std::string lower(std::string_view s) {
   for (char& c : out)
     c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   return out;
-}
-
-// Splits one line at `delim`, honouring RFC 4180 double quotes.
-std::vector<std::string> split(std::string_view line, char delim) {
-  std::vector<std::string> cells(1);
-  bool quoted = false;
-  for (std::size_t i = 0; i < line.size(); ++i) {
-    const char c = line[i];
-    if (quoted) {
-      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
-        cells.back() += '"';
-        ++i;
-      } else if (c == '"') {
-        quoted = false;
-      } else {
-        cells.back() += c;
-      }
-    } else if (c == '"') {
-      quoted = true;
-    } else if (c == delim) {
-      cells.emplace_back();
-    } else {
-      cells.back() += c;
-    }
-  }
-  for (std::string& cell : cells)
-    cell = std::string(trim(cell));
-  return cells;
 }
 
 // Case-insensitive lookup of a unit of the expected dimension, with spelled-out names.
@@ -89,60 +62,12 @@ const std::vector<ColumnSpec>& column_specs() {
   return specs;
 }
 
-std::string normalise_name(std::string_view s) {
-  std::string out;
-  for (char c : lower(trim(s))) {
-    const bool sep =
-        c == '_' || c == '-' || c == '.' || std::isspace(static_cast<unsigned char>(c));
-    if (sep) {
-      if (!out.empty() && out.back() != ' ') out += ' ';
-    } else {
-      out += c;
-    }
-  }
-  while (!out.empty() && out.back() == ' ')
-    out.pop_back();
-  return out;
-}
-
-struct HeaderCell {
-  std::string name;  // normalised
-  std::string unit;  // as written; empty if none
-};
-
-// "MD (ft)", "Inc [deg]", "md_m", "azi_deg", "Azimuth".
-HeaderCell parse_header_cell(std::string_view cell) {
-  const std::string_view t = trim(cell);
-  for (const auto& [open, close] : {std::pair{'(', ')'}, std::pair{'[', ']'}}) {
-    const std::size_t a = t.find(open);
-    const std::size_t b = t.rfind(close);
-    if (a != std::string_view::npos && b != std::string_view::npos && b > a) {
-      return {normalise_name(t.substr(0, a)), std::string(trim(t.substr(a + 1, b - a - 1)))};
-    }
-  }
-  const std::size_t us = t.rfind('_');
-  if (us != std::string_view::npos && us + 1 < t.size()) {
-    return {normalise_name(t.substr(0, us)), std::string(t.substr(us + 1))};
-  }
-  return {normalise_name(t), ""};
-}
-
 struct Column {
   std::size_t index = 0;
   std::string title;  // header text as written, for messages
   double factor = 1.0;
   std::string unit_name;
 };
-
-std::optional<double> parse_number(std::string_view s, bool decimal_comma) {
-  std::string text(trim(s));
-  if (decimal_comma) std::replace(text.begin(), text.end(), ',', '.');
-  if (!text.empty() && text.front() == '+') text.erase(0, 1);
-  double v = 0.0;
-  const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
-  if (ec != std::errc() || ptr != text.data() + text.size() || text.empty()) return std::nullopt;
-  return v;
-}
 
 std::string line_field(std::size_t line) {
   return "line " + std::to_string(line);
@@ -153,21 +78,7 @@ std::string line_field(std::size_t line) {
 std::vector<model::SurveyStation> parse_survey_csv(std::string_view text,
                                                    const std::string& file_label,
                                                    units::UnitSystem default_system) {
-  // Lines, with their 1-based numbers; blank and '#' lines skipped.
-  std::vector<std::pair<std::size_t, std::string_view>> lines;
-  std::size_t number = 0;
-  std::size_t pos = 0;
-  while (pos <= text.size()) {
-    std::size_t end = text.find('\n', pos);
-    if (end == std::string_view::npos) end = text.size();
-    std::string_view line = text.substr(pos, end - pos);
-    ++number;
-    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
-    if (number == 1 && line.substr(0, 3) == "\xEF\xBB\xBF") line.remove_prefix(3);  // UTF-8 BOM
-    const std::string_view t = trim(line);
-    if (!t.empty() && t.front() != '#') lines.emplace_back(number, line);
-    pos = end + 1;
-  }
+  const std::vector<CsvLine> lines = csv_lines(text);
   if (lines.empty()) {
     throw InputError("",
                      "the survey file is empty (expected a header line such as "
@@ -175,16 +86,14 @@ std::vector<model::SurveyStation> parse_survey_csv(std::string_view text,
                      file_label);
   }
   const auto [header_line, header] = lines.front();
-  const char delim = header.find('\t') != std::string_view::npos  ? '\t'
-                     : header.find(';') != std::string_view::npos ? ';'
-                                                                  : ',';
+  const char delim = csv_delimiter(header);
   // With ';' or tab as separator, a ',' inside a number is a decimal comma.
   const bool decimal_comma = delim != ',';
 
-  const std::vector<std::string> head = split(header, delim);
+  const std::vector<std::string> head = split_csv_line(header, delim);
   std::vector<std::optional<Column>> columns(column_specs().size());
   for (std::size_t i = 0; i < head.size(); ++i) {
-    HeaderCell cell = parse_header_cell(head[i]);
+    CsvHeaderCell cell = parse_csv_header_cell(head[i]);
     for (std::size_t s = 0; s < column_specs().size(); ++s) {
       const ColumnSpec& spec = column_specs()[s];
       // "md_m": the suffix is a unit only if it is one; "measured_depth" is a name.
@@ -192,7 +101,7 @@ std::vector<model::SurveyStation> parse_survey_csv(std::string_view text,
       std::string unit_text = cell.unit;
       const bool suffix_form = head[i].find_first_of("([") == std::string::npos;
       if (suffix_form && !unit_text.empty() && !unit_for(unit_text, spec.dimension)) {
-        name = normalise_name(head[i]);
+        name = normalise_csv_name(head[i]);
         unit_text.clear();
       }
       if (std::find(spec.aliases.begin(), spec.aliases.end(), name) == spec.aliases.end()) continue;
@@ -241,7 +150,7 @@ std::vector<model::SurveyStation> parse_survey_csv(std::string_view text,
   std::string previous_md;  // as written, for messages
   for (std::size_t l = 1; l < lines.size(); ++l) {
     const auto [line_no, line] = lines[l];
-    const std::vector<std::string> cells = split(line, delim);
+    const std::vector<std::string> cells = split_csv_line(line, delim);
     double values[3] = {0.0, 0.0, 0.0};
     for (std::size_t s = 0; s < columns.size(); ++s) {
       const Column& col = *columns[s];
@@ -249,7 +158,7 @@ std::vector<model::SurveyStation> parse_survey_csv(std::string_view text,
       if (col.index >= cells.size() || cells[col.index].empty()) {
         throw InputError(field, "missing value", file_label);
       }
-      const std::optional<double> v = parse_number(cells[col.index], decimal_comma);
+      const std::optional<double> v = parse_csv_number(cells[col.index], decimal_comma);
       if (!v || !std::isfinite(*v)) {
         throw InputError(field, "\"" + cells[col.index] + "\" is not a finite number", file_label);
       }

@@ -32,6 +32,8 @@ const char* dimension_name(Dimension d) {
     case Dimension::kRevPerVolume: return "revolutions per volume";
     case Dimension::kArea: return "area";
     case Dimension::kSecondMoment: return "second moment of area";
+    case Dimension::kVelocity: return "velocity";
+    case Dimension::kAcceleration: return "acceleration";
   }
   return "unknown";
 }
@@ -173,6 +175,13 @@ const std::vector<UnitDef>& unit_table() {
       {"m4", D::kSecondMoment, 1.0},
       {"in4", D::kSecondMoment, kInch * kInch * kInch * kInch},
       {"mm4", D::kSecondMoment, 1e-12},
+      // velocity and acceleration (sensor channels)
+      {"m/s", D::kVelocity, 1.0},
+      {"ft/s", D::kVelocity, kFoot},
+      {"in/s", D::kVelocity, kInch},
+      {"m/s2", D::kAcceleration, 1.0},
+      {"ft/s2", D::kAcceleration, kFoot},
+      {"g", D::kAcceleration, kStandardGravity},
   };
   return table;
 }
@@ -237,6 +246,8 @@ const UnitDef& default_unit(Dimension d, UnitSystem system, Flavour flavour) {
     case D::kRevPerVolume: return lookup(si ? "rev/L" : "rev/gal");
     case D::kArea: return lookup(si ? "m2" : "in2");
     case D::kSecondMoment: return lookup(si ? "m4" : "in4");
+    case D::kVelocity: return lookup(si ? "m/s" : "ft/s");
+    case D::kAcceleration: return lookup(si ? "m/s2" : "g");
   }
   BHADYN_ASSERT(false, "no default unit for dimension " << static_cast<int>(d));
 }

@@ -15,7 +15,8 @@ foreach(layer IN ITEMS model io witsml)
 endforeach()
 
 # One target per parser.
-set(BHADYN_FUZZ_TARGETS case_file quantity survey_csv tool_library gui_script witsml study_file)
+set(BHADYN_FUZZ_TARGETS case_file quantity survey_csv time_series_csv tool_library gui_script witsml
+    study_file)
 foreach(name IN LISTS BHADYN_FUZZ_TARGETS)
   add_executable(fuzz_${name} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_${name}.cpp)
   target_link_libraries(fuzz_${name} PRIVATE bhadyn::io)

@@ -23,6 +23,7 @@
 #include "bhadyn/io/quantity.hpp"
 #include "bhadyn/io/study_file.hpp"
 #include "bhadyn/io/survey_csv.hpp"
+#include "bhadyn/io/time_series_csv.hpp"
 #include "bhadyn/io/tool_library.hpp"
 #include "bhadyn/model/error.hpp"
 #include "bhadyn/model/units.hpp"
@@ -153,6 +154,29 @@ inline std::string check_survey_csv(std::string_view data) {
           }
           if (i > 0 && !(s.md > stations[i - 1].md)) {
             return "MD does not increase at station " + std::to_string(i);
+          }
+        }
+        return "";
+      },
+      /*needs_file=*/true);
+}
+
+// Time-series CSV (`bhadyn spectrum`): a result has finite times and values, one value per
+// channel per sample and one line number per sample, on increasing lines.
+inline std::string check_time_series_csv(std::string_view data) {
+  return run_guarded(
+      [&]() -> std::string {
+        const io::TimeSeries ts = io::parse_time_series_csv(data, kFuzzLabel);
+        if (ts.time.empty() || ts.channels.empty()) return "an empty time series was accepted";
+        if (ts.line_numbers.size() != ts.time.size()) return "line numbers do not match samples";
+        for (std::size_t i = 0; i < ts.time.size(); ++i) {
+          if (!std::isfinite(ts.time[i])) return "non-finite time at sample " + std::to_string(i);
+          if (i > 0 && !(ts.line_numbers[i] > ts.line_numbers[i - 1])) return "lines out of order";
+        }
+        for (const io::TimeSeriesChannel& c : ts.channels) {
+          if (c.values.size() != ts.time.size()) return "channel " + c.name + " is short";
+          for (double v : c.values) {
+            if (!std::isfinite(v)) return "non-finite value in channel " + c.name;
           }
         }
         return "";

@@ -152,7 +152,8 @@ TEST(Quantity, FormatRoundTripsExactly) {
                     D::kMassMoment,    D::kInertia,
                     D::kTime,          D::kVolume,
                     D::kRevPerVolume,  D::kArea,
-                    D::kSecondMoment,  D::kDimensionless};
+                    D::kSecondMoment,  D::kDimensionless,
+                    D::kVelocity,      D::kAcceleration};
   int count = 0;
   for (const D d : dims) {
     for (const UnitSystem sys : {UnitSystem::kOilfield, UnitSystem::kSi}) {
@@ -167,7 +168,7 @@ TEST(Quantity, FormatRoundTripsExactly) {
       }
     }
   }
-  EXPECT_EQ(count, 22 * 2 * 2 * 300);
+  EXPECT_EQ(count, 24 * 2 * 2 * 300);
   EXPECT_EQ(parse_quantity_string(format_quantity(0.0, D::kLength, UnitSystem::kOilfield),
                                   D::kLength, UnitSystem::kOilfield, F::kDefault, "x"),
             0.0);

@@ -59,6 +59,10 @@ TEST(RobustnessFuzzRegression, SurveyCsv) {
   EXPECT_GT(replay("survey_csv", check_survey_csv), 0u);
 }
 
+TEST(RobustnessFuzzRegression, TimeSeriesCsv) {
+  EXPECT_GT(replay("time_series_csv", check_time_series_csv), 0u);
+}
+
 TEST(RobustnessFuzzRegression, ToolLibrary) {
   EXPECT_GT(replay("tool_library", check_tool_library), 0u);
 }
@@ -90,6 +94,11 @@ TEST(RobustnessFuzzRegression, SeedCorporaPassTheFuzzProperties) {
   }
   for (const fs::path& f : files_in(kRoot / "examples", ".csv")) {
     EXPECT_EQ(check_survey_csv(std::string(1, '\0') + io::read_file(f)), "") << f;
+  }
+  // Field data for `bhadyn spectrum` are accepted.
+  for (const fs::path& f : files_in(kRoot / "examples/field-data", ".csv")) {
+    EXPECT_EQ(check_time_series_csv(io::read_file(f)), "") << f;
+    EXPECT_NO_THROW(io::parse_time_series_csv(io::read_file(f), f.string())) << f;
   }
 }
 

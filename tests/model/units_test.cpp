@@ -46,7 +46,7 @@ TEST(Units, DefaultUnitsPerSystem) {
   EXPECT_EQ(default_unit(Dimension::kDensity, UnitSystem::kOilfield).name, "ppg");
   EXPECT_EQ(default_unit(Dimension::kLength, UnitSystem::kSi).name, "m");
   // Every dimension has a default in both systems and it has that dimension.
-  for (int d = 0; d <= static_cast<int>(Dimension::kSecondMoment); ++d) {
+  for (int d = 0; d <= static_cast<int>(Dimension::kAcceleration); ++d) {
     for (UnitSystem s : {UnitSystem::kSi, UnitSystem::kOilfield}) {
       EXPECT_EQ(default_unit(static_cast<Dimension>(d), s).dimension, static_cast<Dimension>(d));
     }

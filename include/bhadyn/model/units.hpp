@@ -12,6 +12,8 @@ namespace bhadyn::units {
 
 inline constexpr double kPi = 3.14159265358979323846;
 inline constexpr double kGravity = 9.81;  // [m/s2] used throughout (as in the validation data)
+// [m/s2] the unit g of accelerometers (standard gravity, ISO 80000-3), kept apart from kGravity
+inline constexpr double kStandardGravity = 9.80665;
 
 // Length
 inline constexpr double kMeter = 1.0;
@@ -94,6 +96,8 @@ enum class Dimension {
   kRevPerVolume,  // [rev/m3] motor displacement
   kArea,
   kSecondMoment,  // [m4]
+  kVelocity,      // [m/s]
+  kAcceleration,  // [m/s2]
 };
 
 const char* dimension_name(Dimension d);
