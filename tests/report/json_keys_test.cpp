@@ -41,7 +41,10 @@ const std::set<std::string> kDimensionless = {
     "axial", "lateral", "torsional", "displacement", "twist", "theta3", "u1", "u2", "u3", "u_axial",
     "u_hs", "u_rs",
     // rpm is its own unit
-    "rpm", "rpm_at_max"};
+    "rpm", "rpm_at_max",
+    // spectrum: ratios, bins, the Welch parameters
+    "prominence", "order", "relative_difference", "difference_bins", "segments", "segment_samples",
+    "overlap"};
 
 bool is_number(const nlohmann::json& v) {
   if (v.is_number()) return true;
@@ -57,6 +60,10 @@ bool has_unit_suffix(const std::string& key) {
   }
   return false;
 }
+
+// Arrays below an object with a "unit" member whose numbers are in that unit (the peaks of a
+// spectrum channel).
+const std::set<std::string> kUnitLists = {"peaks"};
 
 // Keys of the objects below a map keyed by data (sensor names, excitation labels).
 const std::set<std::string> kDataMaps = {"sensors", "coverage_rpm", "helical_loads_n"};
@@ -90,7 +97,9 @@ void check_keys(const nlohmann::json& v, const std::string& path, bool data_keys
       bad.push_back(p + ": a number without a unit suffix (or list it as dimensionless)");
     }
     const bool map = kDataMaps.count(key) > 0;
-    check_keys(child, p, map, (data_keys && unit_from_parent) || (map && has_unit_suffix(key)),
+    check_keys(child, p, map,
+               (data_keys && unit_from_parent) || (map && has_unit_suffix(key)) ||
+                   (has_unit_member && kUnitLists.count(key) > 0),
                bad);
   }
 }
@@ -115,6 +124,7 @@ TEST(JsonKeys, EveryCommandsJsonParsesAndFollowsTheConvention) {
       {"modal", motor},
       {"forced", motor + " --rpm 60:60:1"},
       {"forced-map", motor + " --rpm 60:60:1 --wob 40:40:1"},
+      {"spectrum", kExamples + "field-data/rotary-pendulum-bending-moment.csv --case " + rotary},
       {"simulate", rotary + " --model-length \"30 m\" --duration \"0.05 s\" --ramp \"0.02 s\""},
   };
   for (const CommandRun& r : runs) {
