@@ -34,7 +34,7 @@ bhadyn_add_layer(analytic DEPS model)
 bhadyn_add_layer(fem DEPS model bhadyn::cholmod Eigen3::Eigen bhadyn::spectra)
 bhadyn_add_layer(basic DEPS analytic fem)
 bhadyn_add_layer(pro DEPS basic fem bhadyn::lapacke)
-bhadyn_add_layer(td DEPS pro fem)
+bhadyn_add_layer(td DEPS pro fem bhadyn::lapacke)
 bhadyn_add_layer(study DEPS io analytic basic pro td)
 bhadyn_add_layer(report DEPS io analytic basic pro td nlohmann_json::nlohmann_json)
 # The BHA in the hole as a triangle-mesh scene, exported through assimp (glb, obj, stl, ply).

@@ -74,6 +74,8 @@ SolveReport NewmarkIntegrator::initialize(SecondOrderSystem& system, IntegratorS
     return report;
   }
   state.force = f.force;
+  state.previous_a.resize(0);
+  state.previous_step = 0.0;
   state.a = mass_factor.solve(system.applied_load(state.time) - f.force);
   return report;
 }
@@ -82,12 +84,11 @@ SolveReport NewmarkIntegrator::refactorize(SecondOrderSystem& system, const Forc
                                            double dt) {
   const double mass_coefficient = (1.0 - scheme_.alpha_m) / (scheme_.beta * dt * dt);
   const double force_weight = 1.0 - scheme_.alpha_f;
-  Eigen::SparseMatrix<double> tangent = mass_coefficient * system.mass();
-  if (f.stiffness.nonZeros() > 0) tangent += force_weight * f.stiffness;
-  if (f.damping.rows() > 0 && f.damping.nonZeros() > 0)
-    tangent += (force_weight * scheme_.gamma / (scheme_.beta * dt)) * f.damping;
   ++statistics_.factorizations;
-  SolveReport report = factor_.factorize(tangent);
+  SolveReport report =
+      factor_.factorize({{mass_coefficient, &system.mass()},
+                         {force_weight, &f.stiffness},
+                         {force_weight * scheme_.gamma / (scheme_.beta * dt), &f.damping}});
   factor_step_ = report.ok() ? dt : 0.0;
   return report;
 }
@@ -107,8 +108,11 @@ SolveReport NewmarkIntegrator::step(SecondOrderSystem& system, IntegratorState& 
   // The kept factorisation belongs to another step size (a relative difference of round-off size,
   // e.g. the last step of an advance() ending on a sampling time, is the same step).
   if (std::abs(factor_step_ - dt) > 1e-9 * dt) factor_step_ = 0.0;
-  Eigen::VectorXd u_new = kin.u_tilde + (scheme_.beta * dt * dt) * state.a;  // a+ = a
-  Eigen::VectorXd a_new = state.a, v_new = kin.velocity(a_new);
+  Eigen::VectorXd a_new = state.a;
+  if (state.previous_step > 0.0 && state.previous_a.size() == state.a.size())
+    a_new += (dt / state.previous_step) * (state.a - state.previous_a);
+  Eigen::VectorXd u_new = kin.u_tilde + (scheme_.beta * dt * dt) * a_new;
+  Eigen::VectorXd v_new = kin.velocity(a_new);
   ForceEvaluation f;
   SolveReport report;
   double first_residual = 0.0, previous_residual = 0.0, correction = 0.0;
@@ -136,6 +140,8 @@ SolveReport NewmarkIntegrator::step(SecondOrderSystem& system, IntegratorState& 
     if (iteration == 0) first_residual = r;
     if (r <= std::max(newton_.residual_tolerance * scale, roundoff)) {
       state.time = t_new;
+      state.previous_a = std::move(state.a);
+      state.previous_step = dt;
       state.u = std::move(u_new);
       state.v = std::move(v_new);
       state.a = std::move(a_new);

@@ -2,13 +2,16 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/SparseLU>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <string>
 #include <vector>
 
 #include "bhadyn/model/error.hpp"
 #include "bhadyn/model/units.hpp"
+#include "bhadyn/td/tangent_factor.hpp"
 #include "td/td_fixtures.hpp"
 
 namespace bhadyn::td {
@@ -96,7 +99,7 @@ TEST(NewmarkStepControl, HalvesOnFailureAndGrowsAfterQuietSteps) {
   EXPECT_GT(integrator.statistics().rejected_steps, 0);
   const double smallest = *std::min_element(steps.begin(), steps.end());
   const double largest = *std::max_element(steps.begin(), steps.end());
-  EXPECT_LT(smallest, 0.5 * control.max_step);
+  EXPECT_LE(smallest, 0.5 * control.max_step * (1.0 + 1e-12));  // halved at least once
   EXPECT_LE(largest, control.max_step);
   int growths = 0;  // accepted steps twice as long as the accepted step before them
   for (std::size_t i = 1; i < steps.size(); ++i)
@@ -172,20 +175,68 @@ TEST(NewmarkIntegrator, UnsymmetricTangentKeepsGyroscopicEnergy) {
   EXPECT_EQ(integrator.statistics().factorizations, 1);  // linear: one factorisation reused
 }
 
-TEST(TangentFactor, ChoosesCholmodForSymmetricAndLuOtherwise) {
+TEST(TangentFactor, BandedLuForNarrowBandsCholmodOrSparseLuOtherwise) {
   Eigen::SparseMatrix<double> a(2, 2);
   a.insert(0, 0) = 4.0;
   a.insert(1, 1) = 3.0;
-  a.insert(0, 1) = 1.0;
+  a.insert(0, 1) = 2.0;
   a.insert(1, 0) = 1.0;
   TangentFactor f;
   ASSERT_TRUE(f.factorize(a).ok());
-  EXPECT_TRUE(f.is_symmetric());
-  a.coeffRef(0, 1) = 2.0;
-  ASSERT_TRUE(f.factorize(a).ok());
-  EXPECT_FALSE(f.is_symmetric());
-  const Eigen::VectorXd x = f.solve(Eigen::Vector2d(1.0, 2.0));
+  EXPECT_EQ(f.kind(), TangentFactorKind::kBandedLu);
+  Eigen::VectorXd x = f.solve(Eigen::Vector2d(1.0, 2.0));
   EXPECT_NEAR((a * x - Eigen::Vector2d(1.0, 2.0)).norm(), 0.0, 1e-14);
+  // A coupling wider than kMaxBand: the sparse factorisations.
+  const int n = 2 * TangentFactor::kMaxBand + 4;
+  Eigen::SparseMatrix<double> wide(n, n);
+  for (int i = 0; i < n; ++i)
+    wide.insert(i, i) = 4.0 + i;
+  wide.insert(0, n - 1) = 1.0;
+  wide.insert(n - 1, 0) = 1.0;
+  ASSERT_TRUE(f.factorize(wide).ok());
+  EXPECT_EQ(f.kind(), TangentFactorKind::kCholmod);
+  wide.coeffRef(0, n - 1) = 2.0;
+  ASSERT_TRUE(f.factorize(wide).ok());
+  EXPECT_EQ(f.kind(), TangentFactorKind::kSparseLu);
+  const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(n, 1.0, 2.0);
+  x = f.solve(b);
+  EXPECT_NEAR((wide * x - b).norm(), 0.0, 1e-13);
+}
+
+// The banded LU of a weighted sum of unsymmetric chain matrices (half-bandwidths 11 and 7, the
+// pattern of a beam chain with friction terms) against Eigen's SparseLU of the summed matrix.
+TEST(TangentFactor, BandedSumMatchesSparseLu) {
+  const int n = 300;
+  std::vector<Eigen::Triplet<double>> tk, tm;
+  for (int i = 0; i < n; ++i) {
+    tm.emplace_back(i, i, 2.0 + std::sin(i));
+    for (int j = std::max(0, i - 11); j <= std::min(n - 1, i + 7); ++j)
+      tk.emplace_back(i, j, (i == j ? 30.0 : 0.0) + std::cos(0.37 * i + 1.3 * j));
+  }
+  Eigen::SparseMatrix<double> k(n, n), m(n, n), empty;
+  k.setFromTriplets(tk.begin(), tk.end());
+  m.setFromTriplets(tm.begin(), tm.end());
+  TangentFactor f;
+  ASSERT_TRUE(f.factorize({{0.7, &k}, {1e3, &m}, {2.0, &empty}}).ok());
+  EXPECT_EQ(f.kind(), TangentFactorKind::kBandedLu);
+  const Eigen::SparseMatrix<double> sum = 0.7 * k + 1e3 * m;
+  Eigen::SparseLU<Eigen::SparseMatrix<double>> lu(sum);
+  ASSERT_EQ(lu.info(), Eigen::Success);
+  const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(n, -1.0, 3.0);
+  const Eigen::VectorXd x = f.solve(b), reference = lu.solve(b);
+  EXPECT_LE((x - reference).lpNorm<Eigen::Infinity>(), 1e-13 * reference.lpNorm<Eigen::Infinity>());
+}
+
+TEST(TangentFactor, SingularBandIsAStatus) {
+  Eigen::SparseMatrix<double> a(3, 3);
+  a.insert(0, 0) = 1.0;
+  a.insert(1, 1) = 1.0;  // row and column 2 empty: a zero pivot
+  a.insert(1, 2) = 0.0;
+  TangentFactor f;
+  const SolveReport r = f.factorize(a);
+  EXPECT_EQ(r.status, SolveStatus::kSingular);
+  EXPECT_NE(r.message.find("zero pivot"), std::string::npos) << r.message;
+  EXPECT_FALSE(f.ok());
 }
 
 }  // namespace

@@ -94,7 +94,7 @@ TEST(StringModel, RigidSpinForAThousandRevolutions) {
     const Eigen::VectorXd w = m.expand(x.v) + m.drive().speed(x.time) * spin_axis;
     return std::pair<double, double>{spin_axis.dot(mass * w), 0.5 * w.dot(mass * w)};
   };
-  const auto [h0, e0] = momentum(IntegratorState{0.0, state.u, state.v, {}, {}});
+  const auto [h0, e0] = momentum(IntegratorState{0.0, state.u, state.v, {}, {}, {}, 0.0});
   const Eigen::VectorXd u0 = m.expand(state.u);
   double axis = 0.0;
   double dh = 0.0;

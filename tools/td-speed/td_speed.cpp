@@ -2,9 +2,12 @@
 //   bhadyn_td_speed CASE.json [--rpm R] [--duration S] [--ramp S] [--global-cap] [--no-friction]
 // Prints the real-time factor and the integrator's counts per accepted step.
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <string>
 
 #include "bhadyn/io/case_file.hpp"
@@ -40,7 +43,18 @@ int main(int argc, char** argv) {
   }
   const auto t0 = std::chrono::steady_clock::now();
   td::Simulation sim(study, o);
-  td::SimulationResult r = sim.run();
+  // Physics fingerprint (to compare runs before / after a speed change): the largest lateral
+  // offset of any node over the output samples and the final state's norms.
+  double max_lateral = 0.0;  // [m]
+  td::SimulationCallbacks callbacks;
+  callbacks.on_sample = [&](const td::SimulationSample& s) {
+    const Eigen::VectorXd& u = *s.displacement;
+    for (Eigen::Index i = 0; 6 * i + 1 < u.size(); ++i)
+      max_lateral = std::max(max_lateral, std::hypot(u(6 * i), u(6 * i + 1)));
+  };
+  const std::clock_t cpu0 = std::clock();
+  td::SimulationResult r = sim.run(callbacks);
+  const double cpu = static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC;  // [s]
   const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const td::SimulationStatistics& s = r.statistics;
   const td::IntegratorStatistics& g = s.integrator;
@@ -59,5 +73,9 @@ int main(int argc, char** argv) {
       static_cast<double>(g.newton_iterations) / steps,
       static_cast<double>(g.factorizations) / steps, g.factorizations,
       static_cast<double>(g.force_evaluations) / steps, 1e3 * s.wall_seconds / steps);
+  std::printf("integration CPU %.3f s: %.3f ms per step, real-time factor on one free core %.3f\n",
+              cpu, 1e3 * cpu / steps, s.simulated_time / cpu);
+  std::printf("fingerprint: max lateral offset %.12e m, |u| %.12e, |v| %.12e\n", max_lateral,
+              r.final_state.u.norm(), r.final_state.v.norm());
   return r.report.ok() ? 0 : 1;
 }

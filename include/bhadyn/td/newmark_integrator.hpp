@@ -8,7 +8,9 @@
 // has the consistent effective tangent
 //   dr/du+ = (1 - alpha_m) / (beta dt^2) M + (1 - alpha_f) [K(u+, v+) + gamma / (beta dt) C(u+,
 //   v+)].
-// Predictor: constant acceleration (a+ = a). Converged when |r|_inf <= residual_tolerance * scale,
+// Predictor: the acceleration extrapolated linearly from the last two steps,
+// a+ = a + (dt / dt_prev) (a - a_prev) (constant acceleration a+ = a on the first step); it only
+// sets Newton's start (fewer iterations on smooth motion), not the converged step. Converged when |r|_inf <= residual_tolerance * scale,
 // scale = the largest of |F|_inf, |f+|_inf, |f|_inf and |M a+|_inf of the step.
 // Modified Newton: the factorisation is kept across iterations AND steps (same dt) while each
 // iteration reduces |r| by at least 1/contraction_limit; a poorer contraction re-evaluates the
@@ -29,6 +31,9 @@ struct IntegratorState {
   Eigen::VectorXd v;      // [m/s] velocity
   Eigen::VectorXd a;      // [m/s^2] (algorithmic) acceleration
   Eigen::VectorXd force;  // [N] f(u, v, time), kept for the alpha_f term of the next step
+  // The step that led here, for the predictor (empty / 0 after initialize()).
+  Eigen::VectorXd previous_a;  // [m/s^2] a at time - previous_step
+  double previous_step = 0.0;  // [s]
 };
 
 struct NewtonOptions {
