@@ -129,6 +129,7 @@ void DrillstringModel::build_damping() {
   damping_ = Sparse(n, n);
   internal_damping_ = Sparse(n, n);
   internal_circulation_ = Sparse(n, n);
+  velocity_damping_ = Sparse(n, n);
   if (!options_.damping) return;
   pro::ForcedOptions forced = options_.forced;
   forced.contact_damping = 0.0;  // the wall's damping is the dynamic contact's (h4), not fixed
@@ -160,6 +161,7 @@ void DrillstringModel::build_damping() {
     const Sparse cs = structural * s;
     internal_circulation_ = c.reduce(cs);
   }
+  velocity_damping_ = damping_ + internal_damping_;
 }
 
 void DrillstringModel::build_imbalances(const model::Study& study) {
@@ -232,7 +234,8 @@ bool DrillstringModel::contact_set_changed(const Eigen::VectorXd& u_before,
   auto touching = [&](const Eigen::VectorXd& u, int i, int r1, int r2) {
     ContactKinematics kin;
     kin.offset = Eigen::Vector2d(r1 >= 0 ? u(r1) : 0.0, r2 >= 0 ? u(r2) : 0.0);
-    return dynamic_contact_force(contacts_[i], kin, contact_options_[i]).penetration > 0.0;
+    return pro::contact_response(contacts_[i], kin.offset, pro::FrictionMode::kNone, 1.0)
+               .penetration > 0.0;
   };
   for (int i = 0; i < static_cast<int>(contacts_.size()); ++i) {
     const pro::ContactPoint& cp = contacts_[i];
@@ -285,9 +288,11 @@ bool DrillstringModel::internal_force(const Eigen::VectorXd& u, const Eigen::Vec
   out.force = restrict(ev.residual) + external_;
   const double top_speed = options_.drive.speed(t);
   const double top_accel = options_.drive.acceleration(t);
-  if (damping_.nonZeros() > 0) out.force += damping_ * v;
-  if (internal_damping_.nonZeros() > 0)
-    out.force += internal_damping_ * v - top_speed * (internal_circulation_ * u);
+  if (velocity_damping_.nonZeros() > 0) out.force.noalias() += velocity_damping_ * v;
+  if (internal_circulation_.nonZeros() > 0 && top_speed != 0.0) {
+    circulation_force_.noalias() = internal_circulation_ * u;
+    out.force -= top_speed * circulation_force_;
+  }
   Triplets kt;
   Triplets ct;
   if (options_.gyroscopic) add_gyroscopic(u, v, top_speed, top_accel, with_tangent, out, kt, ct);
@@ -302,8 +307,7 @@ bool DrillstringModel::internal_force(const Eigen::VectorXd& u, const Eigen::Vec
   c_extra.setFromTriplets(ct.begin(), ct.end());
   out.stiffness = pattern_.matrix() + k_extra;
   if (internal_circulation_.nonZeros() > 0) out.stiffness -= top_speed * internal_circulation_;
-  out.damping = damping_ + c_extra;
-  if (internal_damping_.nonZeros() > 0) out.damping += internal_damping_;
+  out.damping = velocity_damping_ + c_extra;
   return true;
 }
 

@@ -138,6 +138,8 @@ class DrillstringModel : public SecondOrderSystem {
   Eigen::SparseMatrix<double> damping_;           // [N.s/m] reduced, constant stationary viscous
   Eigen::SparseMatrix<double> internal_damping_;  // [N.s/m] reduced, rotating C_i
   Eigen::SparseMatrix<double> internal_circulation_;  // [N/m per rad/s] reduced C_i S
+  Eigen::SparseMatrix<double> velocity_damping_;      // [N.s/m] damping_ + internal_damping_
+  Eigen::VectorXd circulation_force_;                 // [N per rad/s] workspace C_i S u
   Eigen::VectorXd spin_mass_column_;                  // [kg.m] reduced M e_spin (drive inertia)
   Eigen::VectorXd polar_inertia_;                     // [kg.m2] lumped per node
   Eigen::VectorXd external_;                          // [N] reduced f_ext
