@@ -2,13 +2,16 @@
 // seconds per wall second of the time integration, one core) of the shipped rotary pendulum
 // example at 120 rpm with wall contact, with steps, Newton iterations and factorisations per step,
 // for model lengths of 30 m, 120 m and 500 m (the statics' model_length: the cost against the
-// length of the simulated string). Hand-run, not a test; figures go into docs/performance.md.
+// length of the simulated string); cpu_s is the process CPU time of the run (statics included),
+// the figure for one free core on a loaded machine. Hand-run, not a test; figures go into
+// docs/performance.md.
 //   ninja -C build bhadyn_bench_simulate
 //   build/tools/bench/bhadyn_bench_simulate [DURATION_S=5] [LENGTHS_M=30,120,500]
 
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -37,8 +40,9 @@ int main(int argc, char** argv) {
       "rotary pendulum example, 120 rpm (ramp 2 s), WOB from the case, wall contact on, %.1f s "
       "simulated\n",
       duration);
-  std::printf("%8s %6s %8s %8s %9s %9s %8s %8s %8s %8s\n", "length_m", "dof", "steps", "rejected",
-              "newton/st", "factor/st", "dt_max_s", "wall_s", "statics", "RTF");
+  std::printf("%8s %6s %8s %8s %9s %9s %8s %8s %8s %8s %8s %8s %8s\n", "length_m", "dof", "steps",
+              "rejected", "newton/st", "factor/st", "dt_max_s", "wall_s", "statics", "RTF", "cpu_s",
+              "cpu_ms/st", "RTF_cpu");
   for (const double length : lengths) {
     model::Study study = base;
     study.analysis.statics.model_length = length;
@@ -47,20 +51,29 @@ int main(int argc, char** argv) {
     o.operating_speed = 120.0 * units::kRpm;
     study::Progress progress;
     const auto t0 = std::chrono::steady_clock::now();
+    const std::clock_t cpu0 = std::clock();
     const td::SimulationResult r = study::simulate(study, o, {}, progress);
     const double process =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double cpu = static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC;  // [s] whole
     if (!r.report.ok()) {
       std::printf("%8.0f failed: %s\n", length, r.report.message.c_str());
       continue;
     }
     const td::SimulationStatistics& s = r.statistics;
     const double steps = static_cast<double>(std::max<long>(s.integrator.accepted_steps, 1));
-    std::printf("%8.0f %6d %8ld %8ld %9.2f %9.3f %8.1e %8.2f %8.2f %8.2f  (whole run %.2f s)\n",
-                length, s.dof_count, s.integrator.accepted_steps, s.integrator.rejected_steps,
-                static_cast<double>(s.integrator.newton_iterations) / steps,
-                static_cast<double>(s.integrator.factorizations) / steps, s.max_step,
-                s.wall_seconds, s.statics_seconds, s.real_time_factor, process);
+    std::printf(
+        "%8.0f %6d %8ld %8ld %9.2f %9.3f %8.1e %8.2f %8.2f %8.2f %8.2f %8.3f %8.2f  (whole run "
+        "%.2f "
+        "s wall)\n",
+        length, s.dof_count, s.integrator.accepted_steps, s.integrator.rejected_steps,
+        static_cast<double>(s.integrator.newton_iterations) / steps,
+        static_cast<double>(s.integrator.factorizations) / steps, s.max_step, s.wall_seconds,
+        s.statics_seconds, s.real_time_factor, cpu, 1e3 * cpu / steps, s.simulated_time / cpu,
+        process);
+    // Physics fingerprint, to compare runs before / after a speed change.
+    std::printf("%8s final |u| %.12e, |v| %.12e\n", "", r.final_state.u.norm(),
+                r.final_state.v.norm());
   }
   return 0;
 }
