@@ -237,6 +237,13 @@ TEST(TangentFactor, SingularBandIsAStatus) {
   EXPECT_EQ(r.status, SolveStatus::kSingular);
   EXPECT_NE(r.message.find("zero pivot"), std::string::npos) << r.message;
   EXPECT_FALSE(f.ok());
+  // Singular to working precision (pivot 1.1e-15 of the largest entry, not exactly zero).
+  Eigen::SparseMatrix<double> b(2, 2);
+  b.insert(0, 0) = 1.0;
+  b.insert(0, 1) = 1.0;
+  b.insert(1, 0) = 1.0;
+  b.insert(1, 1) = 1.0 + 1e-15;
+  EXPECT_EQ(f.factorize(b).status, SolveStatus::kSingular);
 }
 
 }  // namespace
