@@ -1,5 +1,6 @@
 // Hand-run speed measurement of td::Simulation (docs/performance.md, "Time domain").
-//   bhadyn_td_speed CASE.json [--rpm R] [--duration S] [--ramp S] [--global-cap] [--no-friction]
+//   bhadyn_td_speed CASE.json [--rpm R] [--duration S] [--ramp S] [--dt S] [--global-cap]
+//   [--no-friction]
 // Prints the real-time factor and the integrator's counts per accepted step.
 
 #include <algorithm>
@@ -19,7 +20,7 @@ int main(int argc, char** argv) {
   if (argc < 2) {
     std::fprintf(stderr,
                  "usage: %s CASE.json [--rpm R] [--duration S] [--ramp S] "
-                 "[--global-cap] [--no-friction]\n",
+                 "[--dt S] [--global-cap] [--no-friction]\n",
                  argv[0]);
     return 2;
   }
@@ -36,6 +37,8 @@ int main(int argc, char** argv) {
       o.duration = next();
     else if (a == "--ramp")
       o.ramp_time = next();
+    else if (a == "--dt")
+      o.max_step = next();
     else if (a == "--global-cap")
       o.event_step_control = false;
     else if (a == "--no-friction")
