@@ -175,6 +175,22 @@ TEST(NewmarkIntegrator, UnsymmetricTangentKeepsGyroscopicEnergy) {
   EXPECT_EQ(integrator.statistics().factorizations, 1);  // linear: one factorisation reused
 }
 
+// Predictor (docs/theory/time-domain.md section 3): a free mass under a load growing linearly in
+// time has a+ = p(t+) / m, linear in t, so the acceleration extrapolated from the last two steps is
+// the converged one: after the first step (constant-acceleration start) no Newton correction.
+TEST(NewmarkIntegrator, ExtrapolatedPredictorIsExactForLinearlyGrowingAcceleration) {
+  testing::ScalarSystem free_mass(
+      2.0, [](double, double) { return 0.0; }, [](double, double) { return 0.0; },
+      [](double, double) { return 0.0; }, [](double t) { return 3.0 + 4.0 * t; });
+  NewmarkIntegrator integrator(NewmarkScheme::average_acceleration());
+  IntegratorState s = scalar_state(0.0, 0.0);
+  ASSERT_TRUE(integrator.initialize(free_mass, s).ok());
+  for (int n = 0; n < 50; ++n)
+    ASSERT_TRUE(integrator.step(free_mass, s, 0.01).ok());
+  EXPECT_NEAR(s.a[0], (3.0 + 4.0 * 0.5) / 2.0, 1e-12);
+  EXPECT_EQ(integrator.statistics().newton_iterations, 1);  // the first step only
+}
+
 TEST(TangentFactor, BandedLuForNarrowBandsCholmodOrSparseLuOtherwise) {
   Eigen::SparseMatrix<double> a(2, 2);
   a.insert(0, 0) = 4.0;
