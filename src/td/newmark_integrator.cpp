@@ -118,6 +118,7 @@ SolveReport NewmarkIntegrator::step(SecondOrderSystem& system, IntegratorState& 
   double first_residual = 0.0, previous_residual = 0.0, correction = 0.0;
   std::ostringstream why;
 
+  bool refreshed = false;
   for (int iteration = 0;; ++iteration) {
     const bool want_tangent = factor_step_ == 0.0;
     ++statistics_.force_evaluations;
@@ -146,6 +147,10 @@ SolveReport NewmarkIntegrator::step(SecondOrderSystem& system, IntegratorState& 
       state.v = std::move(v_new);
       state.a = std::move(a_new);
       state.force = std::move(f.force);
+      // A kept factorisation that needed two or more corrections is stale: the next step
+      // re-evaluates the tangent at its predictor (one tangent assembly and a cheap banded
+      // factorisation instead of an extra residual evaluation and solve per step).
+      if (iteration >= 2 && !refreshed) factor_step_ = 0.0;
       return report;
     }
     if (!std::isfinite(r) || r > newton_.divergence_limit * std::max(first_residual, 1e-300)) {
@@ -164,6 +169,7 @@ SolveReport NewmarkIntegrator::step(SecondOrderSystem& system, IntegratorState& 
         ++statistics_.force_evaluations;
         system.internal_force(u_new, v_new, t_new, true, f);
       }
+      refreshed = true;
       const SolveReport factored = refactorize(system, f, dt);
       if (!factored.ok()) {
         report.status = SolveStatus::kSingular;

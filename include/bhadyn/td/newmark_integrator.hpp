@@ -10,11 +10,13 @@
 //   v+)].
 // Predictor: the acceleration extrapolated linearly from the last two steps,
 // a+ = a + (dt / dt_prev) (a - a_prev) (constant acceleration a+ = a on the first step); it only
-// sets Newton's start (fewer iterations on smooth motion), not the converged step. Converged when |r|_inf <= residual_tolerance * scale,
-// scale = the largest of |F|_inf, |f+|_inf, |f|_inf and |M a+|_inf of the step.
-// Modified Newton: the factorisation is kept across iterations AND steps (same dt) while each
-// iteration reduces |r| by at least 1/contraction_limit; a poorer contraction re-evaluates the
-// tangent and refactorises at the current iterate. A step-size change invalidates the factor.
+// sets Newton's start (fewer iterations on smooth motion), not the converged step. Converged when
+// |r|_inf <= residual_tolerance * scale, scale = the largest of |F|_inf, |f+|_inf, |f|_inf and |M
+// a+|_inf of the step. Modified Newton: the factorisation is kept across iterations AND steps (same
+// dt) while each iteration reduces |r| by at least 1/contraction_limit; a poorer contraction
+// re-evaluates the tangent and refactorises at the current iterate; a step that converged with the
+// kept factorisation but needed two or more corrections hands the next step a fresh tangent
+// (evaluated at its predictor). A step-size change invalidates the factor.
 
 #include <functional>
 
