@@ -36,7 +36,7 @@ bhadyn_add_layer(analytic DEPS model)
 bhadyn_add_layer(fem DEPS model bhadyn::cholmod Eigen3::Eigen bhadyn::spectra)
 bhadyn_add_layer(basic DEPS analytic fem)
 bhadyn_add_layer(pro DEPS basic fem bhadyn::lapacke)
-bhadyn_add_layer(td DEPS pro fem)
+bhadyn_add_layer(td DEPS pro fem bhadyn::lapacke)
 bhadyn_add_layer(study DEPS io signal analytic basic pro td)
 # MPI only inside study/distributed.cpp (PRIVATE, like OpenMP in model); consumers get libmpi at
 # link time.
