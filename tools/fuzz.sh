@@ -2,7 +2,7 @@
 # Builds and runs one libFuzzer target (docs/reliability.md).
 #   tools/fuzz.sh TARGET SECONDS [extra libFuzzer flags...]
 #   tools/fuzz.sh all SECONDS          every target in turn (what .ci/run does)
-# TARGET: case_file, quantity, survey_csv, tool_library, gui_script, witsml, study_file. Exit code 0 when the run ended without a
+# TARGET: case_file, quantity, survey_csv, time_series_csv, tool_library, gui_script, witsml, study_file. Exit code 0 when the run ended without a
 # finding; 1 on a finding (crash, leak, hang > 1 s, sanitizer report or a failed property), with
 # the input saved under build-fuzz/artifacts/TARGET/. Turn each finding into a regression input:
 #   cp build-fuzz/artifacts/TARGET/crash-... tests/data/fuzz/TARGET/<short-name>
@@ -12,7 +12,7 @@
 # The long runs of docs/reliability.md: tools/fuzz.sh TARGET 5400 -runs=1000000 -max_len=8192
 set -euo pipefail
 cd "$(dirname "$0")/.."
-targets=(case_file quantity survey_csv tool_library gui_script witsml study_file)
+targets=(case_file quantity survey_csv time_series_csv tool_library gui_script witsml study_file)
 target=${1:?usage: tools/fuzz.sh TARGET|all SECONDS [libFuzzer flags...]}
 seconds=${2:?usage: tools/fuzz.sh TARGET|all SECONDS [libFuzzer flags...]}
 shift 2

@@ -87,6 +87,22 @@ case $target in
       printf '"\\xEF\\xBB\\xBF"\n"\\x09"\n"\\x0D\\x0A"\n"\\x0A"\n'
     } | sort -u >"$dict"
     ;;
+  time_series_csv)
+    # Seeds: the hand-written inputs (tests/data/fuzz/time_series_csv) and the head of the shipped
+    # synthetic record (the whole record is 188 kB, too slow to mutate).
+    copy_seeds '' regression "${regressions[@]}"
+    head -n 40 "$root/examples/field-data/rotary-pendulum-bending-moment.csv" \
+      >"$out/seeds/field_data_head.csv"
+    printf 't (ms);x [g]\n0;0,5\n10;0,25\n20;-0,5\n' >"$out/seeds/semicolon.csv"
+    {
+      unit_names | while read -r u; do emit "[$u]"; emit " ($u)"; done
+      for t in time t ' [s]' ' [ms]' ' [min]' '[' ']' '(' ')' , ';' '#' '"' '""' 1e308 -0 + \
+        nan inf 0.02 1e-300; do
+        emit "$t"
+      done
+      printf '"\\xEF\\xBB\\xBF"\n"\\x09"\n"\\x0D\\x0A"\n"\\x0A"\n'
+    } | sort -u >"$dict"
+    ;;
   quantity)
     # One seed per unit: "12.5 <unit>" for its own dimension, oilfield and SI, default flavour.
     n=0
@@ -156,7 +172,7 @@ $v "; done
     } | sort -u >"$dict"
     ;;
   *)
-    echo "corpus.sh: unknown target '$target' (case_file, quantity, survey_csv, tool_library," \
+    echo "corpus.sh: unknown target '$target' (case_file, quantity, survey_csv, time_series_csv, tool_library," \
       "gui_script, witsml, study_file)" >&2
     exit 2
     ;;
