@@ -11,12 +11,13 @@
 #include <nettle/base64.h>
 #include <unistd.h>
 
+#include <cctype>
 #include <cstdint>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <regex>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -166,6 +167,42 @@ std::vector<std::string> pages_of(const std::string& text) {
   return pages;
 }
 
+// A contents entry "N. Title ....... P" anywhere in a line of pdftotext's output. Parsed by hand:
+// std::regex trips gcc 12's -Wmaybe-uninitialized in the sanitizer build (docs/reliability.md S6).
+struct ContentsEntry {
+  std::string number;
+  std::string title;
+  int page = 0;
+};
+std::optional<ContentsEntry> contents_entry(const std::string& line) {
+  const auto digit = [&line](std::size_t i) {
+    return i < line.size() && std::isdigit(static_cast<unsigned char>(line[i])) != 0;
+  };
+  for (std::size_t start = 0; start < line.size(); ++start) {
+    if (!digit(start) || (start > 0 && digit(start - 1))) continue;
+    std::size_t i = start;
+    while (digit(i))
+      ++i;
+    const std::string number = line.substr(start, i - start);
+    if (line.compare(i, 2, ". ") != 0) continue;
+    i += 2;
+    if (i >= line.size() || std::isalpha(static_cast<unsigned char>(line[i])) == 0) continue;
+    const std::size_t dot = line.find('.', i);
+    if (dot == std::string::npos) continue;
+    std::string title = line.substr(i, dot - i);
+    if (!title.empty() && title.back() == ' ') title.pop_back();
+    std::size_t j = dot + 1;
+    while (j < line.size() && (line[j] == ' ' || line[j] == '.'))
+      ++j;
+    std::size_t k = j;
+    while (digit(k))
+      ++k;
+    if (k == j) continue;
+    return ContentsEntry{number, title, std::stoi(line.substr(j, k - j))};
+  }
+  return std::nullopt;
+}
+
 TEST_F(ReportCli, PagesRenderAndTheContentsGiveTheirPages) {
   if (!have("pdftotext") || !have("pdftoppm"))
     GTEST_SKIP() << "pdftotext / pdftoppm (poppler-utils) are not installed";
@@ -180,17 +217,16 @@ TEST_F(ReportCli, PagesRenderAndTheContentsGiveTheirPages) {
     EXPECT_NE(pages[i].find(footer), std::string::npos) << "page " << i + 1;
   }
   // The contents (page 2): "N. Title ....... P"; page P starts with the heading "N. Title".
-  const std::regex entry(R"((\d+)\. ([A-Za-z][^.]*?) ?\.[ .]*(\d+))");
   int entries = 0;
   std::stringstream ss(pages.at(1));
   for (std::string line; std::getline(ss, line);) {
-    std::smatch m;
-    if (!std::regex_search(line, m, entry)) continue;
+    const std::optional<ContentsEntry> e = contents_entry(line);
+    if (!e) continue;
     ++entries;
-    const int page = std::stoi(m[3]);
+    const int page = e->page;
     ASSERT_GE(page, 3);
     ASSERT_LE(page, static_cast<int>(pages.size()));
-    const std::string heading = m[1].str() + ". " + m[2].str();
+    const std::string heading = e->number + ". " + e->title;
     EXPECT_NE(pages[page - 1].find(heading), std::string::npos)
         << "'" << heading << "' is not on page " << page;
   }
