@@ -60,4 +60,5 @@ bhadyn_cli_test(cli.forced.ctrl_c 130
   ARGS --preserve-status -s INT 15 $<TARGET_FILE:bhadyn> forced
        ${PROJECT_SOURCE_DIR}/examples/motor-6.75in-near-vertical.json --rpm 20:220:0.005 --no-profiles
   STDERR "forced: interrupted \\(Ctrl-C\\) before the result was complete: nothing written"
+  LABELS slow  # timing-dependent: not in the sanitizer stage (-LE slow), where loading takes longer
   ENV ${_pro_env})
