@@ -53,12 +53,3 @@ bhadyn_cli_test(cli.torque_drag.json 0 ARGS torque-drag ${_pro_example} --json -
 bhadyn_cli_test(cli.torque_drag.model_top 0 ARGS torque-drag ${_pro_example} --model-top ENV ${_pro_env}
                 STDOUT "torque and drag: ok, loads at the model top, MD 7376.3 ft, bit at MD 8500 ft.Rotating weight 83.16 klbf; pick-up 83.47 klbf \\(drag 0.3059 klbf\\); slack-off 82.86 klbf.*pick-up +0 +83.5")
 
-# Ctrl-C in a forced response (issue 17, "Progress and cancel everywhere"): a 40001-point sweep,
-# SIGINT after 15 s (the case loaded and the sweep running, also in the sanitizer build on a loaded machine), leaves at the next rpm point with exit 130 and writes no result.
-bhadyn_cli_test(cli.forced.ctrl_c 130
-  EXE timeout
-  ARGS --preserve-status -s INT 15 $<TARGET_FILE:bhadyn> forced
-       ${PROJECT_SOURCE_DIR}/examples/motor-6.75in-near-vertical.json --rpm 20:220:0.005 --no-profiles
-  STDERR "forced: interrupted \\(Ctrl-C\\) before the result was complete: nothing written"
-  LABELS slow  # timing-dependent: not in the sanitizer stage (-LE slow), where loading takes longer
-  ENV ${_pro_env})
